@@ -1,0 +1,1 @@
+// keeps each library non-empty while a folder is being filled in; intentionally no code
