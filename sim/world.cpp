@@ -1,0 +1,518 @@
+#include "sim/world.h"
+
+#include <ode/ode.h>
+
+#include <cmath>
+#include <cstring>
+#include <deque>
+#include <mutex>
+#include <stdexcept>
+
+#include "sim/contact_surfaces.h"
+
+namespace sim {
+namespace {
+
+constexpr int kMaxContactsPerPair = 16;  // storage; PhysicsSpec limits the count actually used
+
+void InitOdeOnce() {
+  static std::once_flag once;
+  std::call_once(once, [] { dInitODE2(0); });
+}
+
+// what a geom is, for the collision callback
+struct GeomInfo {
+  SurfaceKind kind = SurfaceKind::kStatic;
+  int robot = -1;  // -1: not part of a robot
+  int body = -1;   // body index in the model
+};
+
+struct FeedbackRecord {
+  int robot;
+  int body;
+  bool body_is_first;  // the robot body is the joint's first body
+  dJointFeedback* feedback;
+};
+
+Eigen::Vector3d ToEigen(const dReal* v) { return Eigen::Vector3d(v[0], v[1], v[2]); }
+
+void Fnv(std::uint64_t* h, const void* data, std::size_t n) {
+  const auto* p = static_cast<const unsigned char*>(data);
+  for (std::size_t i = 0; i < n; ++i) {
+    *h ^= p[i];
+    *h *= 1099511628211ULL;
+  }
+}
+
+void FnvDouble(std::uint64_t* h, double v) {
+  std::uint64_t bits;
+  std::memcpy(&bits, &v, sizeof bits);
+  for (int i = 0; i < 8; ++i) {  // little-endian byte order on every host
+    const unsigned char byte = static_cast<unsigned char>(bits >> (8 * i));
+    Fnv(h, &byte, 1);
+  }
+}
+
+}  // namespace
+
+struct World::Ode {
+  dWorldID world = nullptr;
+  dSpaceID space = nullptr;
+  dJointGroupID contacts = nullptr;
+  dBodyID ball = nullptr;
+  std::vector<dSpaceID> robot_spaces;
+  std::vector<std::vector<dBodyID>> bodies;   // [robot][body]
+  std::vector<std::vector<dJointID>> joints;  // [robot][joint]
+  std::vector<std::vector<double>> motor_vel; // [robot][joint]
+  std::vector<char> robot_enabled;
+  std::vector<Eigen::Vector3d> torso_prev_v;
+  std::deque<GeomInfo> geom_info;  // stable addresses for dGeomSetData
+  std::vector<dJointFeedback> feedback_pool;
+  std::vector<FeedbackRecord> feedback_used;
+  std::vector<char> ball_touched;  // [robot], last step
+  int contact_count = 0;
+  int max_contacts = 4;
+  const World* owner = nullptr;
+
+  GeomInfo* Info(SurfaceKind kind, int robot, int body) {
+    geom_info.push_back(GeomInfo{kind, robot, body});
+    return &geom_info.back();
+  }
+  static void NearCallback(void* data, dGeomID o1, dGeomID o2);
+};
+
+void World::Ode::NearCallback(void* data, dGeomID o1, dGeomID o2) {
+  auto* self = static_cast<World::Ode*>(data);
+  if (dGeomIsSpace(o1) || dGeomIsSpace(o2)) {
+    // a robot's own space is never collided with itself: no self-collision (disableInnerCollision)
+    dSpaceCollide2(o1, o2, data, &NearCallback);
+    return;
+  }
+  dBodyID b1 = dGeomGetBody(o1);
+  dBodyID b2 = dGeomGetBody(o2);
+  if (!b1 && !b2) return;
+  // a contact between disabled (or static) bodies would be skipped by the island builder anyway
+  if ((!b1 || !dBodyIsEnabled(b1)) && (!b2 || !dBodyIsEnabled(b2))) return;
+  const auto* g1 = static_cast<const GeomInfo*>(dGeomGetData(o1));
+  const auto* g2 = static_cast<const GeomInfo*>(dGeomGetData(o2));
+  if (g1->robot >= 0 && g1->robot == g2->robot) return;
+
+  dContact contact[kMaxContactsPerPair];
+  const int n = dCollide(o1, o2, self->max_contacts, &contact[0].geom, sizeof(dContact));
+  if (n <= 0) return;
+  if (g1->kind == SurfaceKind::kBall && g2->robot >= 0) self->ball_touched[g2->robot] = 1;
+  if (g2->kind == SurfaceKind::kBall && g1->robot >= 0) self->ball_touched[g1->robot] = 1;
+
+  const Surface s = PairSurface(g1->kind, g2->kind);
+  int mode = 0;
+  if (s.slip_on) mode |= dContactSlip1 | dContactSlip2;
+  if (s.soft_erp_on) mode |= dContactSoftERP;
+  if (s.soft_cfm_on) mode |= dContactSoftCFM;
+  if (s.bounce_on) mode |= dContactBounce;
+  for (int i = 0; i < n; ++i) {
+    dSurfaceParameters& sp = contact[i].surface;
+    sp.mode = mode;
+    sp.mu = dInfinity;  // never set in SimSpark: friction limited only by force-dependent slip
+    sp.slip1 = sp.slip2 = s.slip;
+    sp.soft_erp = s.soft_erp;
+    sp.soft_cfm = s.soft_cfm;
+    sp.bounce = s.bounce;
+    sp.bounce_vel = s.bounce_vel;
+    dJointID j = dJointCreateContact(self->world, self->contacts, &contact[i]);
+    dJointAttach(j, b1, b2);
+    ++self->contact_count;
+    // force sensing for robot bodies touching anything (foot pressure perceptors read feet and toes)
+    for (int side = 0; side < 2; ++side) {
+      const GeomInfo* g = side == 0 ? g1 : g2;
+      if (g->robot < 0 || self->feedback_used.size() >= self->feedback_pool.size()) continue;
+      dJointFeedback* fb = &self->feedback_pool[self->feedback_used.size()];
+      dJointSetFeedback(j, fb);
+      self->feedback_used.push_back(FeedbackRecord{g->robot, g->body, side == 0, fb});
+      break;  // one feedback per joint; a robot-robot contact senses only the first robot
+    }
+  }
+}
+
+World::World(std::shared_ptr<const robot_models::RobotModel> model, const FieldSpec& field,
+             const BallSpec& ball, const PhysicsSpec& physics, int num_robots)
+    : model_(std::move(model)), field_(field), ball_(ball), physics_(physics),
+      num_robots_(num_robots), ode_(std::make_unique<Ode>()) {
+  InitOdeOnce();
+  Ode& o = *ode_;
+  o.owner = this;
+  o.max_contacts = std::min(physics_.max_contacts_per_pair, kMaxContactsPerPair);
+  o.world = dWorldCreate();
+  dWorldSetGravity(o.world, 0, 0, physics_.gravity_z);
+  dWorldSetCFM(o.world, physics_.world_cfm);
+  dWorldSetERP(o.world, physics_.world_erp);
+  dWorldSetContactSurfaceLayer(o.world, physics_.surface_layer_m);
+  // ODE's default thresholds (0.01 m/s, 0.01 rad/s, 10 steps, time 0) are what SimSpark runs with
+  dWorldSetAutoDisableFlag(o.world, physics_.auto_disable ? 1 : 0);
+  // simple spaces, not SimSpark's hash spaces: the same pairs collide, but in an order fixed by
+  // creation order rather than by hashing, which keeps the contact order (and results) reproducible
+  o.space = dSimpleSpaceCreate(nullptr);
+  o.contacts = dJointGroupCreate(0);
+  o.feedback_pool.resize(1024);
+
+  // field (spec §2): ground plane, goals, outer walls
+  dGeomSetData(dCreatePlane(o.space, 0, 0, 1, 0), o.Info(SurfaceKind::kGround, -1, -1));
+  auto add_box = [&](double lx, double ly, double lz, double x, double y, double z) {
+    dGeomID g = dCreateBox(o.space, lx, ly, lz);
+    dGeomSetPosition(g, x, y, z);
+    dGeomSetData(g, o.Info(SurfaceKind::kStatic, -1, -1));
+  };
+  const double hl = field_.HalfLength();
+  const double gz = field_.goal_height_m / 2;
+  for (double side : {-1.0, 1.0}) {
+    const double cx = side * (hl + field_.goal_depth_m / 2);
+    const double wall_y = field_.goal_width_m / 2 + field_.post_thickness_m / 2;
+    add_box(field_.goal_depth_m, field_.post_thickness_m, field_.goal_height_m, cx, wall_y, gz);
+    add_box(field_.goal_depth_m, field_.post_thickness_m, field_.goal_height_m, cx, -wall_y, gz);
+    if (field_.goal_roof) {
+      // 0.7.2+ rectangular goal: upright back wall behind the net, roof on top
+      add_box(0.04, field_.goal_width_m, field_.goal_height_m,
+              side * (hl + field_.goal_depth_m - 0.02), 0, gz);
+      add_box(field_.goal_depth_m, field_.goal_width_m + 2 * field_.post_thickness_m, 0.04, cx, 0,
+              field_.goal_height_m + 0.02);
+    } else {
+      // 0.7.0: back wall tilted 30 degrees about y, 0.06 m deeper than the goal centre
+      dGeomID g = dCreateBox(o.space, 0.04, field_.goal_width_m, field_.goal_height_m);
+      dMatrix3 R;
+      dRFromAxisAndAngle(R, 0, 1, 0, side * M_PI / 6);
+      dGeomSetRotation(g, R);
+      dGeomSetPosition(g, cx + side * 0.06, 0, gz);
+      dGeomSetData(g, o.Info(SurfaceKind::kStatic, -1, -1));
+    }
+  }
+  // outer walls: 1 m thick boxes centred on z = 0, a third of the length beyond the goal lines and
+  // three quarters of the width beyond the touch lines (spec §2, derived)
+  const double wx = hl + field_.length_m / 3 - 0.01, wy = field_.HalfWidth() + 0.75 * field_.width_m;
+  add_box(1, 2 * wy + 1, 1, wx, 0, 0);
+  add_box(1, 2 * wy + 1, 1, -wx, 0, 0);
+  add_box(2 * wx + 1 - 0.02, 1, 1, 0, wy, 0);
+  add_box(2 * wx + 1 - 0.02, 1, 1, 0, -wy, 0);
+
+  // ball (spec §3)
+  o.ball = dBodyCreate(o.world);
+  dMass m;
+  dMassSetSphereTotal(&m, ball_.mass_kg, ball_.radius_m);
+  dBodySetMass(o.ball, &m);
+  dGeomID bg = dCreateSphere(o.space, ball_.radius_m);
+  dGeomSetBody(bg, o.ball);
+  dGeomSetData(bg, o.Info(SurfaceKind::kBall, -1, -1));
+  dBodySetPosition(o.ball, 0, 0, ball_.radius_m);
+
+  // robots
+  const auto& bodies = model_->bodies;
+  o.robot_spaces.resize(num_robots_);
+  o.bodies.resize(num_robots_);
+  o.joints.resize(num_robots_);
+  o.motor_vel.assign(num_robots_, std::vector<double>(model_->joints.size(), 0.0));
+  o.robot_enabled.assign(num_robots_, 1);
+  o.torso_prev_v.assign(num_robots_, Eigen::Vector3d::Zero());
+  o.ball_touched.assign(num_robots_, 0);
+  for (int r = 0; r < num_robots_; ++r) {
+    o.robot_spaces[r] = dSimpleSpaceCreate(o.space);
+    for (std::size_t b = 0; b < bodies.size(); ++b) {
+      const auto& body = bodies[b];
+      dBodyID id = dBodyCreate(o.world);
+      dMass bm;
+      const Eigen::Matrix3d& I = body.inertia_B;
+      dMassSetParameters(&bm, body.mass_kg, 0, 0, 0, I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(0, 2),
+                         I(1, 2));
+      dBodySetMass(id, &bm);
+      for (const auto& shape : body.collisions) {
+        dGeomID g = nullptr;
+        switch (shape.kind) {
+          case robot_models::ShapeKind::kBox:
+            g = dCreateBox(o.robot_spaces[r], shape.size.x(), shape.size.y(), shape.size.z());
+            break;
+          case robot_models::ShapeKind::kSphere:
+            g = dCreateSphere(o.robot_spaces[r], shape.size.x());
+            break;
+          case robot_models::ShapeKind::kCapsule:
+            g = dCreateCapsule(o.robot_spaces[r], shape.size.x(), shape.size.y());
+            break;
+          case robot_models::ShapeKind::kCylinder:
+            g = dCreateCylinder(o.robot_spaces[r], shape.size.x(), shape.size.y());
+            break;
+        }
+        dGeomSetBody(g, id);
+        const Eigen::Vector3d t = shape.X_BS.translation();
+        dGeomSetOffsetPosition(g, t.x(), t.y(), t.z());
+        const Eigen::Quaterniond q(shape.X_BS.rotation());
+        const dQuaternion dq = {q.w(), q.x(), q.y(), q.z()};
+        dGeomSetOffsetQuaternion(g, dq);
+        dGeomSetData(g, o.Info(SurfaceKind::kRobot, r, static_cast<int>(b)));
+      }
+      o.bodies[r].push_back(id);
+    }
+    // place at the zero pose so the hinges are created with zero angle
+    PlaceRobot(r, -2.0 - 2.0 * r, -5.0, 0.0);
+    for (const auto& joint : model_->joints) {
+      dJointID j = dJointCreateHinge(o.world, nullptr);
+      // SimSpark attaches (body1 = child, body2 = parent), so the angle is child relative to parent
+      dJointAttach(j, o.bodies[r][joint.child_body], o.bodies[r][joint.parent_body]);
+      const Eigen::Isometry3d X_WM = BodyPose(r, 0) * model_->bodies[0].X_MB.inverse();
+      const Eigen::Vector3d a = X_WM * joint.anchor_M;
+      const Eigen::Vector3d ax = X_WM.linear() * joint.axis_M;
+      dJointSetHingeAnchor(j, a.x(), a.y(), a.z());
+      dJointSetHingeAxis(j, ax.x(), ax.y(), ax.z());
+      // hingejoint.rsg: 10 N·m motor, motor CFM 1e-8, stop CFM 1e-8, stop ERP 0.8, fudge 1e-5, bounce 1
+      dJointSetHingeParam(j, dParamLoStop, joint.lower_rad);
+      dJointSetHingeParam(j, dParamHiStop, joint.upper_rad);
+      dJointSetHingeParam(j, dParamFMax, joint.max_torque_nm);
+      dJointSetHingeParam(j, dParamCFM, 1e-8);
+      dJointSetHingeParam(j, dParamStopCFM, 1e-8);
+      dJointSetHingeParam(j, dParamStopERP, 0.8);
+      dJointSetHingeParam(j, dParamFudgeFactor, 1e-5);
+      dJointSetHingeParam(j, dParamBounce, 1.0);
+      dJointSetHingeParam(j, dParamVel, 0.0);
+      o.joints[r].push_back(j);
+    }
+  }
+}
+
+World::~World() {
+  if (!ode_) return;
+  dJointGroupDestroy(ode_->contacts);
+  dSpaceDestroy(ode_->space);  // destroys the geoms and sub-spaces it holds (cleanup on by default)
+  dWorldDestroy(ode_->world);
+}
+
+void World::PlaceBall(const Eigen::Vector3d& p, const Eigen::Vector3d& v) {
+  dBodySetPosition(ode_->ball, p.x(), p.y(), p.z());
+  const dQuaternion q = {1, 0, 0, 0};
+  dBodySetQuaternion(ode_->ball, q);
+  dBodySetLinearVel(ode_->ball, v.x(), v.y(), v.z());
+  dBodySetAngularVel(ode_->ball, 0, 0, 0);
+  dBodySetForce(ode_->ball, 0, 0, 0);
+  dBodySetTorque(ode_->ball, 0, 0, 0);
+  dBodyEnable(ode_->ball);
+}
+
+Eigen::Vector3d World::BallPosition() const { return ToEigen(dBodyGetPosition(ode_->ball)); }
+Eigen::Vector3d World::BallVelocity() const { return ToEigen(dBodyGetLinearVel(ode_->ball)); }
+Eigen::Vector3d World::BallAngularVelocity() const {
+  return ToEigen(dBodyGetAngularVel(ode_->ball));
+}
+
+BallZone World::BallZoneNow() const {
+  return ClassifyBall(BallPosition(), BallVelocity(), field_, ball_, physics_.goal_rule);
+}
+
+void World::PlaceRobot(int r, double x, double y, double heading, double torso_z) {
+  const Eigen::Isometry3d X_WT =
+      Eigen::Translation3d(x, y, torso_z) * Eigen::AngleAxisd(heading, Eigen::Vector3d::UnitZ());
+  const Eigen::Isometry3d X_TM = model_->bodies[0].X_MB.inverse();
+  for (std::size_t b = 0; b < ode_->bodies[r].size(); ++b) {
+    const Eigen::Isometry3d X_WB = X_WT * X_TM * model_->bodies[b].X_MB;
+    dBodyID id = ode_->bodies[r][b];
+    const Eigen::Vector3d p = X_WB.translation();
+    const Eigen::Quaterniond q(X_WB.rotation());
+    dBodySetPosition(id, p.x(), p.y(), p.z());
+    const dQuaternion dq = {q.w(), q.x(), q.y(), q.z()};
+    dBodySetQuaternion(id, dq);
+    dBodySetLinearVel(id, 0, 0, 0);
+    dBodySetAngularVel(id, 0, 0, 0);
+    dBodySetForce(id, 0, 0, 0);
+    dBodySetTorque(id, 0, 0, 0);
+    dBodyEnable(id);
+  }
+  ode_->robot_enabled[r] = 1;
+  ode_->torso_prev_v[r].setZero();
+  for (std::size_t j = 0; j < ode_->joints[r].size(); ++j) {
+    ode_->motor_vel[r][j] = 0;
+    dJointSetHingeParam(ode_->joints[r][j], dParamVel, 0.0);
+  }
+}
+
+void World::SetJointVelocity(int r, int j, double v) {
+  const auto& joint = model_->joints[j];
+  const double angle = JointAngle(r, j);
+  // 0.7.2+ hinge effector: ignore new commands while the joint is at or beyond a stop
+  if (angle <= joint.lower_rad || angle >= joint.upper_rad) return;
+  v = std::clamp(v, -joint.max_speed_rad_s, joint.max_speed_rad_s);
+  ode_->motor_vel[r][j] = v;
+  dJointSetHingeParam(ode_->joints[r][j], dParamVel, v);
+  if (v != 0.0) dBodyEnable(ode_->bodies[r][joint.child_body]);
+}
+
+double World::JointVelocityCommand(int r, int j) const { return ode_->motor_vel[r][j]; }
+
+double World::JointAngle(int r, int j) const { return dJointGetHingeAngle(ode_->joints[r][j]); }
+
+std::vector<double> World::JointAngles(int r) const {
+  std::vector<double> a(ode_->joints[r].size());
+  for (std::size_t j = 0; j < a.size(); ++j) a[j] = dJointGetHingeAngle(ode_->joints[r][j]);
+  return a;
+}
+
+Eigen::Isometry3d World::BodyPose(int r, int b) const {
+  dBodyID id = ode_->bodies[r][b];
+  const dReal* q = dBodyGetQuaternion(id);
+  Eigen::Isometry3d X = Eigen::Isometry3d::Identity();
+  X.linear() = Eigen::Quaterniond(q[0], q[1], q[2], q[3]).toRotationMatrix();
+  X.translation() = ToEigen(dBodyGetPosition(id));
+  return X;
+}
+
+std::vector<Eigen::Isometry3d> World::BodyPoses(int r) const {
+  std::vector<Eigen::Isometry3d> poses;
+  for (std::size_t b = 0; b < ode_->bodies[r].size(); ++b) poses.push_back(BodyPose(r, b));
+  return poses;
+}
+
+Eigen::Vector3d World::TorsoPosition(int r) const {
+  return ToEigen(dBodyGetPosition(ode_->bodies[r][0]));
+}
+
+Eigen::Vector3d World::TorsoUp(int r) const { return BodyPose(r, 0).linear().col(2); }
+
+Eigen::Vector3d World::GyroDegPerS(int r) const {
+  const Eigen::Matrix3d R = BodyPose(r, 0).linear();
+  return R.transpose() * ToEigen(dBodyGetAngularVel(ode_->bodies[r][0])) * (180.0 / M_PI);
+}
+
+Eigen::Vector3d World::AccelerometerMPerS2(int r) const {
+  const Eigen::Matrix3d R = BodyPose(r, 0).linear();
+  const Eigen::Vector3d v = ToEigen(dBodyGetLinearVel(ode_->bodies[r][0]));
+  const Eigen::Vector3d a = (v - ode_->torso_prev_v[r]) / physics_.step_s -
+                            Eigen::Vector3d(0, 0, physics_.gravity_z);
+  return R.transpose() * a;
+}
+
+ContactForce World::FootForce(int r, int b) const {
+  ContactForce f;
+  for (const auto& rec : ode_->feedback_used) {
+    if (rec.robot != r || rec.body != b) continue;
+    f.touching = true;
+    f.force_W += rec.body_is_first ? ToEigen(rec.feedback->f1) : ToEigen(rec.feedback->f2);
+  }
+  return f;
+}
+
+void World::SetRobotEnabled(int r, bool enabled) {
+  for (dBodyID id : ode_->bodies[r]) enabled ? dBodyEnable(id) : dBodyDisable(id);
+  ode_->robot_enabled[r] = enabled ? 1 : 0;
+}
+
+bool World::RobotEnabled(int r) const { return ode_->robot_enabled[r] != 0; }
+
+StepStatus World::Step() {
+  Ode& o = *ode_;
+  // drag controllers (dragcontroller.cpp), on awake bodies only, as SimSpark skips disabled ones
+  if (dBodyIsEnabled(o.ball)) {
+    const Eigen::Vector3d v = BallVelocity(), w = BallAngularVelocity();
+    dBodyAddForce(o.ball, -ball_.linear_drag * v.x(), -ball_.linear_drag * v.y(),
+                  -ball_.linear_drag * v.z());
+    dBodyAddTorque(o.ball, -ball_.angular_drag * w.x(), -ball_.angular_drag * w.y(),
+                   -ball_.angular_drag * w.z());
+  }
+  for (int r = 0; r < num_robots_; ++r) {
+    o.torso_prev_v[r] = ToEigen(dBodyGetLinearVel(o.bodies[r][0]));
+    for (dBodyID id : o.bodies[r]) {
+      if (!dBodyIsEnabled(id)) continue;
+      const dReal* v = dBodyGetLinearVel(id);
+      const dReal* w = dBodyGetAngularVel(id);
+      const double kl = physics_.body_linear_drag, ka = physics_.body_angular_drag;
+      dBodyAddForce(id, -kl * v[0], -kl * v[1], -kl * v[2]);
+      dBodyAddTorque(id, -ka * w[0], -ka * w[1], -ka * w[2]);
+    }
+  }
+  o.feedback_used.clear();
+  std::fill(o.ball_touched.begin(), o.ball_touched.end(), 0);
+  o.contact_count = 0;
+  dSpaceCollide(o.space, &o, &Ode::NearCallback);
+  dWorldStep(o.world, physics_.step_s);
+  dJointGroupEmpty(o.contacts);
+  time_s_ += physics_.step_s;
+  ++cycle_;
+  // robots auto-disable body by body; keep our flag true while any body is awake
+  for (int r = 0; r < num_robots_; ++r) {
+    bool any = false;
+    for (dBodyID id : o.bodies[r]) any = any || dBodyIsEnabled(id);
+    if (any) o.robot_enabled[r] = 1;
+  }
+  const Eigen::Vector3d pb = BallPosition();
+  bool finite = pb.allFinite() && pb.norm() < 1e3;
+  for (int r = 0; r < num_robots_ && finite; ++r) {
+    const Eigen::Vector3d pt = TorsoPosition(r);
+    finite = pt.allFinite() && pt.norm() < 1e3;
+  }
+  return finite ? StepStatus::kOk : StepStatus::kNumericalTrouble;
+}
+
+bool World::BallTouchedRobot(int r) const { return ode_->ball_touched[r] != 0; }
+int World::LastContactCount() const { return ode_->contact_count; }
+
+WorldSnapshot World::Save() const {
+  WorldSnapshot s;
+  auto save = [&](dBodyID id) {
+    BodyState b;
+    b.p_W = ToEigen(dBodyGetPosition(id));
+    const dReal* q = dBodyGetQuaternion(id);
+    b.q_WB = Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
+    b.v_W = ToEigen(dBodyGetLinearVel(id));
+    b.w_W = ToEigen(dBodyGetAngularVel(id));
+    b.enabled = dBodyIsEnabled(id) != 0;
+    s.bodies.push_back(b);
+  };
+  save(ode_->ball);
+  for (int r = 0; r < num_robots_; ++r) {
+    for (dBodyID id : ode_->bodies[r]) save(id);
+    s.motor_velocity.insert(s.motor_velocity.end(), ode_->motor_vel[r].begin(),
+                            ode_->motor_vel[r].end());
+  }
+  s.robot_enabled = ode_->robot_enabled;
+  s.time_s = time_s_;
+  s.cycle = cycle_;
+  return s;
+}
+
+void World::Restore(const WorldSnapshot& s) {
+  std::size_t k = 0;
+  auto restore = [&](dBodyID id) {
+    const BodyState& b = s.bodies.at(k++);
+    dBodySetPosition(id, b.p_W.x(), b.p_W.y(), b.p_W.z());
+    const dQuaternion q = {b.q_WB.w(), b.q_WB.x(), b.q_WB.y(), b.q_WB.z()};
+    dBodySetQuaternion(id, q);
+    dBodySetLinearVel(id, b.v_W.x(), b.v_W.y(), b.v_W.z());
+    dBodySetAngularVel(id, b.w_W.x(), b.w_W.y(), b.w_W.z());
+    dBodySetForce(id, 0, 0, 0);
+    dBodySetTorque(id, 0, 0, 0);
+    // enabling resets ODE's idle counters, so a restored world always starts them afresh
+    dBodyEnable(id);
+    if (!b.enabled) dBodyDisable(id);
+  };
+  restore(ode_->ball);
+  std::size_t m = 0;
+  for (int r = 0; r < num_robots_; ++r) {
+    for (dBodyID id : ode_->bodies[r]) restore(id);
+    for (std::size_t j = 0; j < ode_->joints[r].size(); ++j) {
+      ode_->motor_vel[r][j] = s.motor_velocity.at(m++);
+      dJointSetHingeParam(ode_->joints[r][j], dParamVel, ode_->motor_vel[r][j]);
+    }
+    ode_->torso_prev_v[r] = ToEigen(dBodyGetLinearVel(ode_->bodies[r][0]));
+  }
+  ode_->robot_enabled = s.robot_enabled;
+  time_s_ = s.time_s;
+  cycle_ = s.cycle;
+}
+
+std::uint64_t World::StateHash() const {
+  std::uint64_t h = 14695981039346656037ULL;
+  for (const BodyState& b : Save().bodies) {
+    for (int i = 0; i < 3; ++i) FnvDouble(&h, b.p_W[i]);
+    FnvDouble(&h, b.q_WB.w());
+    FnvDouble(&h, b.q_WB.x());
+    FnvDouble(&h, b.q_WB.y());
+    FnvDouble(&h, b.q_WB.z());
+    for (int i = 0; i < 3; ++i) FnvDouble(&h, b.v_W[i]);
+    for (int i = 0; i < 3; ++i) FnvDouble(&h, b.w_W[i]);
+  }
+  FnvDouble(&h, time_s_);
+  return h;
+}
+
+}  // namespace sim

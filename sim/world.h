@@ -1,0 +1,109 @@
+#pragma once
+// sim::World owns all mutable physics state: one ODE world with SimSpark's field, the ball and
+// zero or more Nao robots built from one RobotModel. Static inputs (model, specs) are shared
+// read-only. ODE types stay in world.cpp (pimpl).
+//
+// Cycle semantics (spec §5): effector commands set before Step() act during that step; Step() adds
+// drag forces, collides, and runs one dWorldStep of PhysicsSpec::step_s.
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "robot_models/robot_model.h"
+#include "sim/field_rules.h"
+#include "sim/specs.h"
+
+namespace sim {
+
+struct BodyState {
+  Eigen::Vector3d p_W = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond q_WB = Eigen::Quaterniond::Identity();
+  Eigen::Vector3d v_W = Eigen::Vector3d::Zero();
+  Eigen::Vector3d w_W = Eigen::Vector3d::Zero();
+  bool enabled = true;
+};
+
+// everything that determines the future of a world: restoring it replays bit-identically
+struct WorldSnapshot {
+  std::vector<BodyState> bodies;      // ball, then every robot's bodies in model order
+  std::vector<double> motor_velocity; // every robot's hinge targets, rad/s
+  std::vector<char> robot_enabled;
+  double time_s = 0;
+  std::int64_t cycle = 0;
+};
+
+enum class StepStatus { kOk, kNumericalTrouble };
+
+// summed contact force on a foot or toe box, as SimSpark's force resistance perceptor reports it
+struct ContactForce {
+  bool touching = false;
+  Eigen::Vector3d force_W = Eigen::Vector3d::Zero();  // N
+};
+
+class World {
+ public:
+  World(std::shared_ptr<const robot_models::RobotModel> model, const FieldSpec& field,
+        const BallSpec& ball, const PhysicsSpec& physics, int num_robots);
+  ~World();
+  World(const World&) = delete;
+  World& operator=(const World&) = delete;
+
+  const robot_models::RobotModel& Model() const { return *model_; }
+  const FieldSpec& Field() const { return field_; }
+  const BallSpec& Ball() const { return ball_; }
+  const PhysicsSpec& Physics() const { return physics_; }
+  int NumRobots() const { return num_robots_; }
+
+  // trainer (ball (pos ..)(vel ..)): teleport, set linear velocity, zero spin, wake
+  void PlaceBall(const Eigen::Vector3d& p_W, const Eigen::Vector3d& v_W = Eigen::Vector3d::Zero());
+  Eigen::Vector3d BallPosition() const;
+  Eigen::Vector3d BallVelocity() const;
+  Eigen::Vector3d BallAngularVelocity() const;
+  BallZone BallZoneNow() const;
+
+  // beam semantics (spec §8): torso centre at (x, y, torso_z), upright, facing `heading_rad`
+  // (counter-clockwise from world +x), every joint at zero, all velocities and motor targets zero
+  void PlaceRobot(int robot, double x, double y, double heading_rad, double torso_z = 0.4);
+  // hinge effector: target velocity in rad/s, clamped to the joint's max speed; persists until the
+  // next command; a command for a joint at or beyond a stop is ignored (0.7.2+); nonzero wakes it
+  void SetJointVelocity(int robot, int joint, double velocity_rad_s);
+  double JointVelocityCommand(int robot, int joint) const;
+  double JointAngle(int robot, int joint) const;  // rad, ODE hinge angle of child vs parent
+  std::vector<double> JointAngles(int robot) const;
+  Eigen::Isometry3d BodyPose(int robot, int body) const;  // X_WB, B at the body's centre of mass
+  std::vector<Eigen::Isometry3d> BodyPoses(int robot) const;
+  Eigen::Vector3d TorsoPosition(int robot) const;
+  Eigen::Vector3d TorsoUp(int robot) const;  // torso z axis in world
+  Eigen::Vector3d GyroDegPerS(int robot) const;      // torso angular velocity in the torso frame
+  Eigen::Vector3d AccelerometerMPerS2(int robot) const;  // (v - v_prev)/dt - g, torso frame
+  ContactForce FootForce(int robot, int body) const;  // contacts of that body in the last step
+  // disable (or re-enable) every body of a robot: a disabled robot still blocks the ball
+  void SetRobotEnabled(int robot, bool enabled);
+  bool RobotEnabled(int robot) const;
+
+  StepStatus Step();
+  double TimeS() const { return time_s_; }
+  std::int64_t Cycle() const { return cycle_; }
+
+  // contacts of the last step between the ball and a robot, and the number of contact joints
+  bool BallTouchedRobot(int robot) const;
+  int LastContactCount() const;
+
+  WorldSnapshot Save() const;
+  void Restore(const WorldSnapshot& snapshot);
+  std::uint64_t StateHash() const;  // FNV-1a over the exact bits of every body state
+
+ private:
+  struct Ode;
+  std::shared_ptr<const robot_models::RobotModel> model_;
+  FieldSpec field_;
+  BallSpec ball_;
+  PhysicsSpec physics_;
+  int num_robots_;
+  double time_s_ = 0;
+  std::int64_t cycle_ = 0;
+  std::unique_ptr<Ode> ode_;
+};
+
+}  // namespace sim

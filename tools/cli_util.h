@@ -1,0 +1,13 @@
+#pragma once
+// Small helpers shared by the subcommands: strict parsing of "X,Y" lists and finite numbers.
+#include <string>
+#include <vector>
+
+namespace tools {
+
+// "1.5,-2" → {1.5, -2}; InputError naming the flag unless exactly `count` finite numbers
+std::vector<double> ParseNumberList(const std::string& flag, const std::string& text, int count);
+// InputError naming the flag unless v is finite (CLI11 accepts "nan" and "inf" as doubles)
+double RequireFinite(const std::string& flag, double v);
+
+}  // namespace tools

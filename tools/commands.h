@@ -1,0 +1,18 @@
+#pragma once
+// Each file tools/cmd_<name>.cpp registers one `kicklab <name>` subcommand. Tools stay thin: parse
+// flags, call the libraries, print or write files.
+#include <CLI/CLI.hpp>
+#include <string>
+
+namespace tools {
+
+// the exit status a subcommand's callback sets (0 unless it says otherwise)
+int& ExitStatus();
+// the whole command line, recorded in every table file
+const std::string& CommandLine();
+
+void AddInspectCommand(CLI::App& app);
+void AddSimulateCommand(CLI::App& app);
+void AddBenchCommand(CLI::App& app);
+
+}  // namespace tools

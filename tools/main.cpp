@@ -1,0 +1,44 @@
+// kicklab: one binary, one subcommand per job (README.md lists them and their contracts).
+#include <cstdio>
+#include <exception>
+#include <string>
+
+#include "robot_models/input_error.h"
+#include "tools/commands.h"
+
+namespace tools {
+int& ExitStatus() {
+  static int status = 0;
+  return status;
+}
+namespace {
+std::string g_command_line;
+}
+const std::string& CommandLine() { return g_command_line; }
+}  // namespace tools
+
+int main(int argc, char** argv) {
+  for (int i = 0; i < argc; ++i) tools::g_command_line += (i ? " " : "") + std::string(argv[i]);
+  CLI::App app{"kicklab: a SimSpark-faithful Nao type-4 kick and scoring trainer"};
+  app.require_subcommand(1);
+  tools::AddInspectCommand(app);
+  tools::AddSimulateCommand(app);
+  tools::AddBenchCommand(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::fprintf(stderr, "kicklab: error: %s\n", e.what());
+    return 2;
+  } catch (const robot_models::InputError& e) {
+    std::fprintf(stderr, "kicklab: error: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "kicklab: failed: %s\n", e.what());
+    return 1;
+  }
+  return tools::ExitStatus();
+}
