@@ -15,6 +15,7 @@ namespace robot_models {
 enum class ShapeKind { kBox, kSphere, kCapsule, kCylinder };
 
 struct CollisionShape {
+  std::string name;  // URDF collision name; feet and toes use SimSpark's FRP names lf rf lf1 rf1
   ShapeKind kind = ShapeKind::kBox;
   // box: full extents (x, y, z) in m; sphere: radius in x; capsule and cylinder: radius in x and
   // length in y (along the shape's local z; a capsule's length excludes its end caps).
