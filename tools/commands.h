@@ -14,5 +14,6 @@ const std::string& CommandLine();
 void AddInspectCommand(CLI::App& app);
 void AddSimulateCommand(CLI::App& app);
 void AddBenchCommand(CLI::App& app);
+void AddKickCommand(CLI::App& app);
 
 }  // namespace tools

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   tools::AddInspectCommand(app);
   tools::AddSimulateCommand(app);
   tools::AddBenchCommand(app);
+  tools::AddKickCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

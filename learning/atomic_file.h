@@ -1,0 +1,24 @@
+#pragma once
+// Crash-safe file writing: a reader sees either the old file or the complete new one, never a torn one.
+#include <functional>
+#include <string>
+#include <string_view>
+
+namespace learning {
+
+// test hook: runs after the temporary file is written, fsynced and closed, just before the rename
+using BeforeRenameHook = std::function<void(const std::string& temp_path)>;
+
+// Writes bytes to ".<basename>.tmp.<pid>" in the target's folder, fsyncs it, renames it over path and
+// fsyncs the folder. On failure removes the temporary file and throws robot_models::InputError naming
+// the path and the OS error.
+void WriteFileAtomically(const std::string& path, std::string_view bytes,
+                         const BeforeRenameHook& before_rename = {});
+
+// The temporary name WriteFileAtomically uses for path in this process.
+std::string TempPathFor(const std::string& path);
+
+// Whole file as bytes; throws robot_models::InputError naming the path if it cannot be read.
+std::string ReadFile(const std::string& path);
+
+}  // namespace learning

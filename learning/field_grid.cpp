@@ -1,0 +1,101 @@
+#include "learning/field_grid.h"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "robot_models/input_error.h"
+
+namespace learning {
+
+namespace {
+
+// index i in [0, n) with edge(i) <= v < edge(i + 1), v already known to be in [edge(0), edge(n)];
+// a floor() guess corrected against the exact edges, so BlockOf agrees with Bounds bit for bit
+template <typename Edge>
+int Locate(double v, int n, double origin, double extent, Edge edge) {
+  int i = static_cast<int>(std::floor((v - origin) / extent * n));
+  if (i < 0) i = 0;
+  if (i > n - 1) i = n - 1;
+  while (i > 0 && v < edge(i)) --i;
+  while (i < n - 1 && v >= edge(i + 1)) ++i;
+  return i;
+}
+
+}  // namespace
+
+FieldGrid::FieldGrid(int nx, int ny, double length, double width)
+    : nx_(nx), ny_(ny), length_(length), width_(width) {
+  if (nx < 1 || ny < 1) {
+    throw robot_models::InputError("field grid: columns/rows: expected integers >= 1, got " +
+                                   std::to_string(nx) + " x " + std::to_string(ny));
+  }
+  if (!(std::isfinite(length) && length > 0.0) || !(std::isfinite(width) && width > 0.0)) {
+    throw robot_models::InputError("field grid: length/width: expected finite numbers > 0 (m)");
+  }
+}
+
+double FieldGrid::ColumnEdge(int c) const { return -0.5 * length_ + length_ * c / nx_; }
+double FieldGrid::RowEdge(int r) const { return -0.5 * width_ + width_ * r / ny_; }
+
+int FieldGrid::BlockOf(double x, double y) const {
+  // the comparisons are false for NaN, so NaN is off the field
+  if (!(x >= ColumnEdge(0) && x <= ColumnEdge(nx_) && y >= RowEdge(0) && y <= RowEdge(ny_))) {
+    return -1;
+  }
+  const int c = Locate(x, nx_, -0.5 * length_, length_, [this](int i) { return ColumnEdge(i); });
+  const int r = Locate(y, ny_, -0.5 * width_, width_, [this](int i) { return RowEdge(i); });
+  return r * nx_ + c;
+}
+
+int FieldGrid::StateOf(double x, double y) const {
+  const int b = BlockOf(x, y);
+  return b < 0 ? FailState() : b;
+}
+
+void FieldGrid::CheckBlock(int block) const {
+  if (!IsBlock(block)) {
+    throw std::out_of_range("field grid: block " + std::to_string(block) + " is not in [0, " +
+                            std::to_string(NumBlocks()) + ")");
+  }
+}
+
+BlockRowCol FieldGrid::RowCol(int block) const {
+  CheckBlock(block);
+  return {block / nx_, block % nx_};
+}
+
+int FieldGrid::BlockAt(int row, int col) const {
+  if (row < 0 || row >= ny_ || col < 0 || col >= nx_) {
+    throw std::out_of_range("field grid: (row " + std::to_string(row) + ", col " +
+                            std::to_string(col) + ") is outside the grid");
+  }
+  return row * nx_ + col;
+}
+
+BlockBounds FieldGrid::Bounds(int block) const {
+  const BlockRowCol rc = RowCol(block);
+  BlockBounds b;
+  b.lower = {ColumnEdge(rc.col), RowEdge(rc.row)};
+  b.upper = {ColumnEdge(rc.col + 1), RowEdge(rc.row + 1)};
+  return b;
+}
+
+Eigen::Vector2d FieldGrid::Centre(int block) const {
+  const BlockBounds b = Bounds(block);
+  return 0.5 * (b.lower + b.upper);
+}
+
+Eigen::Vector2d FieldGrid::UniformPointIn(int block, Rng& rng) const {
+  const BlockBounds b = Bounds(block);
+  Eigen::Vector2d p;
+  for (int i = 0; i < 2; ++i) {
+    p[i] = b.lower[i] + (b.upper[i] - b.lower[i]) * rng.Uniform01();
+    // rounding can land on the upper edge, which belongs to the next block
+    if (p[i] >= b.upper[i]) p[i] = std::nextafter(b.upper[i], b.lower[i]);
+    if (p[i] < b.lower[i]) p[i] = b.lower[i];
+  }
+  return p;
+}
+
+}  // namespace learning

@@ -1,0 +1,23 @@
+#pragma once
+// The kick-angle action set: kickAngle in the seed paper's interval [-pi/2, pi/2], kNumActions
+// equally spaced actions, angle(a) = -pi/2 + a * kActionStep, a in [0, kNumActions).
+// Angle 0 (kStraightAction) kicks straight toward +x (the opponent goal), positive angles toward +y.
+// NOTE: the paper says "discretized with resolution pi/720", which over [-pi/2, pi/2] is 721
+// actions; the project brief fixes 361 actions. 361 actions over the full interval means a step of
+// pi/360 (0.5 deg); "a * pi/720 for a in [0, 360]" would only reach angle 0. We keep 361 and the
+// full interval; set kNumActions = 721 for the paper's resolution (everything else follows).
+#include <numbers>
+
+namespace learning {
+
+inline constexpr int kNumActions = 361;
+inline constexpr double kActionStep = std::numbers::pi / (kNumActions - 1);  // rad
+inline constexpr int kStraightAction = (kNumActions - 1) / 2;               // angle 0
+
+// throws std::out_of_range for a outside [0, kNumActions)
+double AngleOfAction(int action);
+// nearest action (halfway rounds away from angle 0); angles beyond +-pi/2 map to the end actions;
+// NaN throws std::invalid_argument
+int ActionOfAngle(double angle);
+
+}  // namespace learning

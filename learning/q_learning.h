@@ -1,0 +1,183 @@
+#pragma once
+// Tabular Q-learning of the kick angle per field block (seed paper, Table I), driven in rounds so
+// that kicks can be simulated in parallel worker processes:
+//   requests = learner.ProposeKicks();            // one kick per active episode slot
+//   outcomes[i] = simulate(requests[i]);          // anywhere, any order, any number of workers
+//   learner.ApplyOutcomes(outcomes);              // Q updates in slot order
+// Everything random is drawn from Rng::ForStream(seed, episode index), so the learned table depends
+// on (config, grid, start blocks, seed) only, never on how or where the kicks were evaluated.
+#include <cstdint>
+#include <functional>
+#include <limits>
+#include <vector>
+
+#include "learning/field_grid.h"
+#include "learning/q_table.h"
+#include "learning/reward.h"
+#include "learning/rng.h"
+
+namespace learning {
+
+struct QLearnerConfig {
+  double epsilon = 0.1;  // exploration probability, [0, 1]; paper 0.1
+  double gamma = 0.9;    // discount, [0, 1]; paper 0.9
+  double alpha = 1.0;    // learning rate, (0, 1]; 1 = the paper's rule Q(s,a) = target
+  double initial_q = 0.0;  // initial Q of every block state (terminal states stay 0), finite
+  int max_kicks_per_episode = 10;  // >= 1; a chain still running after this many kicks ends unscored
+  int batch_size = 16;             // episodes in flight per round, >= 1 (changes the result)
+  RewardSpec reward;               // Eq. 4, lambda = 100, phi = 10
+};
+
+// throws robot_models::InputError naming the field
+void ValidateQLearnerConfig(const QLearnerConfig& config);
+
+// one observed step; terminal next states (Goal/Fail) contribute 0 to the target
+struct Transition {
+  int state = 0;
+  int action = 0;
+  double reward = 0.0;
+  int next_state = 0;
+  bool terminal = false;
+};
+
+// with probability epsilon a uniform action over all actions, else QTable::GreedyAction; always
+// draws one Uniform01 (and one UniformInt when exploring)
+int EpsilonGreedy(const QTable& q, int state, double epsilon, Rng& rng);
+// r (terminal) or r + gamma * max_a' Q(s', a')
+double QTarget(const QTable& q, const Transition& t, double gamma);
+// Q(s,a) <- (1 - alpha) Q(s,a) + alpha * target, visit count + 1; returns the new value
+double ApplyQUpdate(QTable& q, const Transition& t, double gamma, double alpha);
+
+enum class KickTerminal : int { kContinue = 0, kGoal = 1, kFail = 2 };
+
+struct KickRequest {
+  int slot = 0;               // episode slot, [0, batch_size)
+  std::int64_t episode = 0;   // global episode index (0, 1, 2, ...), e.g. for a simulator seed
+  int kick = 0;               // kick number within the episode, from 0
+  int state = 0;              // block of the ball
+  double ball_x = 0.0;        // m, ball position before the kick
+  double ball_y = 0.0;        // m
+  int action = 0;             // kick action (kick_actions.h)
+  double angle = 0.0;         // rad, AngleOfAction(action)
+};
+
+struct KickOutcomeLite {
+  KickTerminal terminal = KickTerminal::kFail;
+  double final_x = 0.0;            // m, where the ball came to rest (used for kContinue)
+  double final_y = 0.0;            // m
+  double ball_y_for_reward = 0.0;  // m, the ball's y in the goal (used for kGoal)
+};
+
+struct EpisodeRecord {
+  std::int64_t episode = 0;
+  int start_block = 0;
+  int kicks = 0;
+  bool scored = false;
+  bool capped = false;   // ended by max_kicks_per_episode
+  double reward = 0.0;   // reward of the last kick
+};
+
+// one episode slot, as saved in a checkpoint
+struct QLearnerSlot {
+  bool active = false;
+  std::int64_t episode = -1;
+  int start_block = -1;
+  int kicks = 0;              // kicks already taken in this episode
+  int state = -1;             // block of the ball (active slots)
+  double ball_x = 0.0;        // m
+  double ball_y = 0.0;        // m
+  int pending_action = -1;    // proposed, waiting for its outcome; else -1
+  Rng::StateWords rng{};      // the episode's generator
+};
+
+// everything needed to resume bit-identically (a file format is written elsewhere)
+struct QLearnerState {
+  QLearnerConfig config;
+  std::uint64_t seed = 0;
+  int grid_columns = 0;
+  int grid_rows = 0;
+  double grid_length = 0.0;  // m
+  double grid_width = 0.0;   // m
+  std::vector<int> start_blocks;
+  int num_states = 0;
+  int num_actions = 0;
+  std::vector<double> q;                // row-major by state
+  std::vector<std::uint32_t> visits;
+  std::int64_t next_episode = 0;
+  std::int64_t episodes_completed = 0;
+  std::int64_t goals = 0;
+  std::int64_t fails = 0;
+  std::int64_t capped = 0;
+  std::int64_t kicks = 0;
+  std::int64_t rounds = 0;
+  std::vector<std::uint8_t> recent_goals;  // last <= 100 finished episodes, oldest first, 0/1
+  std::vector<QLearnerSlot> slots;         // batch_size entries
+  bool awaiting_outcomes = false;
+};
+
+class QLearner {
+ public:
+  static constexpr std::int64_t kNoLimit = std::numeric_limits<std::int64_t>::max();
+  static constexpr int kRecentWindow = 100;
+
+  // start_blocks: non-empty, each a block of grid; throws robot_models::InputError
+  QLearner(const QLearnerConfig& config, const FieldGrid& grid, std::vector<int> start_blocks,
+           std::uint64_t seed);
+
+  // one kick per active slot, in slot order; free slots start new episodes first (episode index
+  // < episode_limit). Empty when nothing is left to do. Throws std::logic_error if the previous
+  // round's outcomes have not been applied.
+  std::vector<KickRequest> ProposeKicks(std::int64_t episode_limit = kNoLimit);
+  // the requests of the round waiting for outcomes (e.g. after FromState), else empty
+  std::vector<KickRequest> PendingKicks() const;
+  // outcomes in the order of the requests; throws std::invalid_argument on a count mismatch or a
+  // non-finite position it needs
+  void ApplyOutcomes(const std::vector<KickOutcomeLite>& outcomes);
+  bool Done(std::int64_t total_episodes) const { return episodes_completed_ >= total_episodes; }
+
+  // loops ProposeKicks(episodes) / ApplyOutcomes until `episodes` episodes have finished
+  void Train(const std::function<KickOutcomeLite(const KickRequest&)>& env, std::int64_t episodes);
+
+  const QTable& Table() const { return q_; }
+  const FieldGrid& Grid() const { return grid_; }
+  const QLearnerConfig& Config() const { return config_; }
+  std::int64_t EpisodesStarted() const { return next_episode_; }
+  std::int64_t EpisodesCompleted() const { return episodes_completed_; }
+  std::int64_t Goals() const { return goals_; }
+  std::int64_t Fails() const { return fails_; }
+  std::int64_t Capped() const { return capped_; }
+  std::int64_t Kicks() const { return kicks_; }
+  std::int64_t Rounds() const { return rounds_; }
+  // goal rate over the last <= 100 finished episodes; NaN before the first
+  double RecentGoalRate() const;
+  // episodes finished by the last ApplyOutcomes, in slot order
+  const std::vector<EpisodeRecord>& LastFinished() const { return last_finished_; }
+
+  QLearnerState State() const;
+  // throws robot_models::InputError if the state is inconsistent
+  static QLearner FromState(const QLearnerState& state);
+
+ private:
+  KickRequest RequestOf(int slot_index) const;
+  void FinishEpisode(QLearnerSlot& slot, bool scored, bool capped, double reward);
+
+  QLearnerConfig config_;
+  FieldGrid grid_;
+  std::vector<int> start_blocks_;
+  std::uint64_t seed_;
+  QTable q_;
+  std::vector<QLearnerSlot> slots_;
+  std::vector<Rng> slot_rngs_;
+  std::int64_t next_episode_ = 0;
+  std::int64_t episodes_completed_ = 0;
+  std::int64_t goals_ = 0;
+  std::int64_t fails_ = 0;
+  std::int64_t capped_ = 0;
+  std::int64_t kicks_ = 0;
+  std::int64_t rounds_ = 0;
+  std::vector<std::uint8_t> recent_goals_;
+  bool awaiting_outcomes_ = false;
+  std::vector<EpisodeRecord> last_finished_;
+};
+
+}  // namespace learning

@@ -1,0 +1,45 @@
+#include "sim/agent_link.h"
+
+namespace sim {
+
+AgentLink::AgentLink(const robot_models::RobotModel& model, int robot, int latency_cycles)
+    : controller_(model), robot_(robot), latency_(latency_cycles) {
+  Reset();
+}
+
+void AgentLink::Reset() {
+  controller_.Reset();
+  pending_.clear();
+  has_pending_ = false;
+}
+
+void AgentLink::Send(World& world, const std::vector<double>& velocities) {
+  if (latency_ == 0) {
+    for (std::size_t j = 0; j < velocities.size(); ++j)
+      world.SetJointVelocity(robot_, static_cast<int>(j), velocities[j]);
+    return;
+  }
+  if (has_pending_) {
+    for (std::size_t j = 0; j < pending_.size(); ++j)
+      world.SetJointVelocity(robot_, static_cast<int>(j), pending_[j]);
+  }
+  pending_ = velocities;
+  has_pending_ = true;
+}
+
+void AgentLink::Drive(World& world, const SkillCycle& cycle) {
+  if (cycle.zero_velocity) {
+    Send(world, std::vector<double>(world.Model().joints.size(), 0.0));
+    return;
+  }
+  targets_.assign(cycle.targets_rad.begin(), cycle.targets_rad.end());
+  scales_.assign(cycle.scales.begin(), cycle.scales.end());
+  DriveTargets(world, targets_, scales_);
+}
+
+void AgentLink::DriveTargets(World& world, const std::vector<double>& targets_rad,
+                             const std::vector<double>& scales) {
+  Send(world, controller_.Command(world.JointAngles(robot_), targets_rad, scales));
+}
+
+}  // namespace sim

@@ -1,0 +1,36 @@
+#pragma once
+// The agent's side of SimSpark's cycle (spec §5): each cycle the agent reads its joint sensors,
+// runs the UT PD controller and sends target velocities; the server realises them at the start of
+// the next cycle, so a command computed from the state after step k-1 acts during step k+1.
+// `latency_cycles` = 1 reproduces that; 0 applies commands in the cycle they are computed.
+#include <vector>
+
+#include "sim/joint_controller.h"
+#include "sim/skill.h"
+#include "sim/world.h"
+
+namespace sim {
+
+class AgentLink {
+ public:
+  AgentLink(const robot_models::RobotModel& model, int robot, int latency_cycles = 1);
+  // a new episode: controller state and pending commands cleared
+  void Reset();
+  // one cycle of a skill: sends the previous cycle's commands, computes this cycle's
+  void Drive(World& world, const SkillCycle& cycle);
+  // one cycle holding explicit targets (rad) with the given scales
+  void DriveTargets(World& world, const std::vector<double>& targets_rad,
+                    const std::vector<double>& scales);
+  int Robot() const { return robot_; }
+
+ private:
+  void Send(World& world, const std::vector<double>& velocities);
+  JointController controller_;
+  int robot_;
+  int latency_;
+  std::vector<double> pending_;
+  bool has_pending_ = false;
+  std::vector<double> targets_, scales_;
+};
+
+}  // namespace sim

@@ -1,0 +1,72 @@
+#pragma once
+// One kick episode (DESIGN.md §3 "Episode"): place the ball, place the striker behind it (beam
+// semantics, placement error drawn from the scenario's seed), place the goalie, play the kick skill
+// cycle by cycle, then let the ball run until it rests (moved < 0.01 m over 0.5 s), scores, leaves
+// the field, touches the goalie, or the time limit passes.
+#include <Eigen/Geometry>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include "sim/goalie.h"
+#include "sim/skill.h"
+#include "sim/stand_placement.h"
+#include "sim/world.h"
+
+namespace sim {
+
+struct KickScenario {
+  Eigen::Vector2d ball = Eigen::Vector2d::Zero();  // m, ball at rest on the ground
+  double radius_m = 0.202;       // torso centre behind the ball along the kick direction
+  double offset_m = 0.053;       // torso centre to the right of the ball (ball on the kicking side)
+  double kick_angle_rad = 0.0;   // kick direction, CCW from +x
+  PlacementNoise noise;          // uniform placement error; zero it for exact placement
+  std::uint64_t seed = 1;        // draws the placement error and the goalie's perception noise
+  double torso_z_m = 0.39;       // beam height of ut-base-kick.md
+  double max_time_s = 15.0;      // from the first kick frame (the base code's optimiser gives up at 15 s)
+  double rest_window_s = 0.5;    // at rest: moved < rest_distance_m over this window
+  double rest_distance_m = 0.01;
+  double fall_height_m = 0.25;   // torso centre below: fallen (SimSpark's "not standing")
+  bool record = false;           // keep per-cycle trajectories (render, debugging)
+  // a cheap roll: once the skill has ended and the ball is this far from the striker's torso, the
+  // striker's bodies are disabled; it still blocks the ball (a contact wakes it)
+  bool freeze_striker_after_kick = true;
+  double freeze_clearance_m = 0.6;
+};
+
+enum class KickTerminal { kRest, kGoal, kOwnGoal, kOut, kGoalie, kTimeLimit, kInvalid };
+const char* KickTerminalName(KickTerminal t);
+
+struct KickOutcome {
+  KickTerminal terminal = KickTerminal::kRest;
+  Eigen::Vector3d ball_start = Eigen::Vector3d::Zero();
+  Eigen::Vector3d ball_final = Eigen::Vector3d::Zero();
+  double kick_range_m = 0;    // travel along the kick direction
+  double kick_offset_m = 0;   // lateral deviation at the end, + to the left of the kick direction
+  bool touched = false;       // the striker touched the ball
+  bool fell = false;          // the striker's torso went below fall_height_m
+  bool goalie_touched = false;
+  bool goalie_dived = false;
+  double time_to_contact_s = -1;  // first striker-ball contact after the first kick frame
+  double max_ball_height_m = 0;
+  std::int64_t cycles = 0;
+  StandPose stand;              // where the striker was placed (with the error)
+  // with KickScenario::record
+  std::vector<Eigen::Vector3d> ball_path;   // per cycle
+  std::vector<Eigen::Vector3d> foot_path;   // kicking foot centre per cycle
+  std::vector<std::vector<Eigen::Isometry3d>> striker_poses, goalie_poses;  // per cycle
+};
+
+// the static parts of an episode, built once
+struct KickSetup {
+  std::shared_ptr<const SkillPlayer> skill;
+  GoalieMode goalie_mode = GoalieMode::kNone;
+  GoalieSpec goalie_spec;
+  GoalieSkills goalie_skills;  // needed unless goalie_mode is kNone
+  int latency_cycles = 1;
+};
+
+// the world must hold 1 robot (no goalie) or 2 (robot 1 is the goalie)
+KickOutcome RunKickEpisode(World& world, const KickSetup& setup, const KickScenario& scenario);
+
+}  // namespace sim

@@ -1,0 +1,41 @@
+#include "sim/kick_stats.h"
+
+#include <cmath>
+
+namespace sim {
+
+double KickFitness(const KickOutcome& o, const FitnessWeights& w) {
+  if (o.fell || !o.touched || o.terminal == KickTerminal::kInvalid) return 0.0;
+  return w.alpha * o.kick_range_m - w.beta * std::abs(o.kick_offset_m);
+}
+
+KickStats SummarizeKicks(const std::vector<KickOutcome>& outcomes, const FitnessWeights& w) {
+  KickStats s;
+  std::vector<double> range, offset, fitness, contact;
+  for (const auto& o : outcomes) {
+    range.push_back(o.kick_range_m);
+    offset.push_back(o.kick_offset_m);
+    fitness.push_back(KickFitness(o, w));
+    if (o.touched) contact.push_back(o.time_to_contact_s);
+    s.falls += o.fell ? 1 : 0;
+    s.misses += o.touched ? 0 : 1;
+  }
+  s.trials = static_cast<int>(outcomes.size());
+  s.kick_range_m = learning::Summarize(range);
+  s.kick_offset_m = learning::Summarize(offset);
+  s.fitness = learning::Summarize(fitness);
+  s.time_to_contact_s = learning::Summarize(contact);
+  return s;
+}
+
+nlohmann::json KickStatsJson(const KickStats& s) {
+  return {{"trials", s.trials},
+          {"kick_range_m", learning::SummaryToJson(s.kick_range_m)},
+          {"kick_offset_m", learning::SummaryToJson(s.kick_offset_m)},
+          {"fitness", learning::SummaryToJson(s.fitness)},
+          {"falls", s.falls},
+          {"misses", s.misses},
+          {"time_to_contact_s", learning::SummaryToJson(s.time_to_contact_s)}};
+}
+
+}  // namespace sim

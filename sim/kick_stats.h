@@ -1,0 +1,30 @@
+#pragma once
+// Kick statistics and the paper's phase-1 fitness (Eq. 1, α = 100, β = 20).
+#include <nlohmann/json.hpp>
+#include <vector>
+
+#include "learning/stats.h"
+#include "sim/kick_episode.h"
+
+namespace sim {
+
+struct FitnessWeights {
+  double alpha = 100.0;  // per m of kickRange
+  double beta = 20.0;    // per m of |kickOffset|
+};
+
+// a fall or a miss (ball never touched) scores 0
+double KickFitness(const KickOutcome& outcome, const FitnessWeights& w = {});
+
+struct KickStats {
+  int trials = 0;
+  learning::Summary kick_range_m, kick_offset_m, fitness, time_to_contact_s;
+  int falls = 0;
+  int misses = 0;
+};
+KickStats SummarizeKicks(const std::vector<KickOutcome>& outcomes, const FitnessWeights& w = {});
+// {"trials", "kick_range_m": {"mean","sd","min","max"}, "kick_offset_m", "fitness", "falls",
+//  "misses", "time_to_contact_s"}: the `kicklab kick --json` contract
+nlohmann::json KickStatsJson(const KickStats& stats);
+
+}  // namespace sim

@@ -1,0 +1,61 @@
+#include "learning/q_table.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "robot_models/input_error.h"
+
+namespace learning {
+namespace {
+
+TEST(QTableTest, ConstructAndAccess) {
+  QTable t(3, 361, 1.5);
+  EXPECT_EQ(t.NumStates(), 3);
+  EXPECT_EQ(t.NumActions(), 361);
+  EXPECT_EQ(t.Value(2, 360), 1.5);
+  t.SetValue(1, 10, 4.0);
+  t.AddVisit(1, 10);
+  t.AddVisit(1, 10);
+  t.AddVisit(1, 11);
+  EXPECT_EQ(t.Value(1, 10), 4.0);
+  EXPECT_EQ(t.Visits(1, 10), 2u);
+  EXPECT_EQ(t.StateVisits(1), 3u);
+  EXPECT_EQ(t.StateVisits(0), 0u);
+  EXPECT_EQ(t.GreedyAction(1), 10);
+  EXPECT_EQ(t.MaxValue(1), 4.0);
+  EXPECT_THROW(t.GreedyAction(3), std::out_of_range);
+  EXPECT_THROW(QTable(0, 361, 0.0), robot_models::InputError);
+  EXPECT_THROW(QTable(1, 361, std::nan("")), robot_models::InputError);
+}
+
+TEST(QTableTest, GreedyTieBreakTowardMiddleThenLower) {
+  QTable t(1, 361, 0.0);
+  EXPECT_EQ(t.GreedyAction(0), 180);  // all equal: kickAngle 0
+  t.SetValue(0, 3, 2.0);
+  t.SetValue(0, 300, 2.0);
+  EXPECT_EQ(t.GreedyAction(0), 300);  // nearer the middle
+  t.SetValue(0, 60, 2.0);             // |60-180| = |300-180|: the lower wins
+  EXPECT_EQ(t.GreedyAction(0), 60);
+  t.SetValue(0, 0, 2.5);
+  EXPECT_EQ(t.GreedyAction(0), 0);  // a strictly larger value beats any tie rule
+  QTable even(1, 4, 0.0);          // middle 1.5: actions 1 and 2 tie, lower wins
+  EXPECT_EQ(even.GreedyAction(0), 1);
+}
+
+TEST(QTableTest, FromData) {
+  QTable t(2, 3, 0.0);
+  t.SetValue(1, 2, 7.0);
+  t.AddVisit(1, 2);
+  const QTable u = QTable::FromData(2, 3, t.Values(), t.VisitCounts());
+  EXPECT_EQ(u.Values(), t.Values());
+  EXPECT_EQ(u.VisitCounts(), t.VisitCounts());
+  EXPECT_EQ(u.GreedyAction(1), 2);
+  EXPECT_THROW(QTable::FromData(2, 3, {1.0}, t.VisitCounts()), robot_models::InputError);
+  std::vector<double> bad = t.Values();
+  bad[0] = std::nan("");
+  EXPECT_THROW(QTable::FromData(2, 3, bad, t.VisitCounts()), robot_models::InputError);
+}
+
+}  // namespace
+}  // namespace learning

@@ -1,0 +1,81 @@
+// kicklab kick: N kicks of one skill from one stand, with the placement noise, as statistics.
+#include <cstdio>
+
+#include "learning/rng.h"
+#include "robot_models/input_error.h"
+#include "sim/kick_batch.h"
+#include "sim/kick_stats.h"
+#include "tools/cli_util.h"
+#include "tools/commands.h"
+
+namespace tools {
+namespace {
+
+struct KickOptions {
+  std::string skill = "ut";
+  double radius = 0.202, offset = 0.053, angle = 0.0;
+  std::string ball = "0,0";
+  int trials = 10;
+  std::uint64_t seed = 1;
+  int jobs = 0;
+  bool json = false;
+  bool no_noise = false;
+  std::string goalie = "none";
+};
+
+void Run(const KickOptions& o) {
+  sim::KickContextOptions ctx_opts;
+  ctx_opts.skill = o.skill;
+  ctx_opts.goalie = sim::ParseGoalieMode(o.goalie);
+  sim::KickContext ctx(ctx_opts);
+  const auto ball = ParseNumberList("--ball", o.ball, 2);
+  std::vector<sim::KickScenario> scenarios;
+  for (int t = 0; t < o.trials; ++t) {
+    sim::KickScenario s;
+    s.ball = {ball[0], ball[1]};
+    s.radius_m = RequireFinite("--radius", o.radius);
+    s.offset_m = RequireFinite("--offset", o.offset);
+    s.kick_angle_rad = RequireFinite("--angle", o.angle);
+    if (o.no_noise) s.noise = {0, 0};
+    s.seed = learning::Rng::ForStream(o.seed, t).NextU64();
+    scenarios.push_back(s);
+  }
+  const auto outcomes = sim::RunKicks(ctx, scenarios, o.jobs);
+  const sim::KickStats stats = sim::SummarizeKicks(outcomes);
+  if (o.json) {
+    std::printf("%s\n", sim::KickStatsJson(stats).dump().c_str());
+    return;
+  }
+  std::printf("skill %s, radius %.4f m, offset %.4f m, angle %.4f rad, %d trials\n", o.skill.c_str(),
+              o.radius, o.offset, o.angle, stats.trials);
+  auto line = [](const char* name, const learning::Summary& s) {
+    std::printf("  %-18s mean %8.3f  sd %7.3f  min %8.3f  max %8.3f\n", name, s.mean, s.sd, s.min,
+                s.max);
+  };
+  line("kick_range_m", stats.kick_range_m);
+  line("kick_offset_m", stats.kick_offset_m);
+  line("fitness", stats.fitness);
+  line("time_to_contact_s", stats.time_to_contact_s);
+  std::printf("  falls %d, misses %d\n", stats.falls, stats.misses);
+}
+
+}  // namespace
+
+void AddKickCommand(CLI::App& app) {
+  auto o = std::make_shared<KickOptions>();
+  auto* cmd = app.add_subcommand("kick", "run N kicks from a stand position and print statistics");
+  cmd->add_option("--skill", o->skill, "ut | fast | FILE.skl (default ut)");
+  cmd->add_option("--radius", o->radius, "m behind the ball along the kick (default 0.202)");
+  cmd->add_option("--offset", o->offset, "m to the side of the ball (default 0.053)");
+  cmd->add_option("--angle", o->angle, "kick direction in rad, 0 = +x (default 0)");
+  cmd->add_option("--ball", o->ball, "ball position X,Y in m (default 0,0)");
+  cmd->add_option("--trials", o->trials, "number of kicks (default 10)")->check(CLI::Range(1, 1000000));
+  cmd->add_option("--seed", o->seed, "seed of the placement noise (default 1)");
+  cmd->add_option("--jobs", o->jobs, "worker processes (default: all cores)")->check(CLI::Range(0, 1024));
+  cmd->add_option("--goalie", o->goalie, "none | standing | diving (default none)");
+  cmd->add_flag("--no-noise", o->no_noise, "place exactly, without the kick-start tolerance");
+  cmd->add_flag("--json", o->json, "print one JSON object");
+  cmd->callback([o] { Run(*o); });
+}
+
+}  // namespace tools

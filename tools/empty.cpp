@@ -1,1 +1,0 @@
-// keeps each library non-empty while a folder is being filled in; intentionally no code

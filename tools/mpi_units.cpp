@@ -1,0 +1,208 @@
+#include "tools/mpi_units.h"
+
+#include <cstdlib>
+#include <stdexcept>
+#include <string>
+
+#ifdef KICKLAB_WITH_MPI
+// the C API only: the deprecated C++ bindings header warns under -Wextra
+#define OMPI_SKIP_MPICXX 1
+#define MPICH_SKIP_MPICXX 1
+#include <mpi.h>
+
+#include <climits>
+#include <cstdint>
+#include <cstring>
+#include <exception>
+#include <vector>
+
+#include "learning/work_pool.h"
+#include "robot_models/input_error.h"
+#endif
+
+namespace tools {
+namespace {
+
+// set by mpirun (Open MPI) or any PMIx launcher; a plain run has neither
+bool LaunchedByMpirun() {
+  return std::getenv("OMPI_COMM_WORLD_SIZE") != nullptr || std::getenv("PMIX_RANK") != nullptr;
+}
+
+}  // namespace
+
+#ifdef KICKLAB_WITH_MPI
+namespace {
+
+bool g_active = false;
+int g_rank = 0;
+int g_size = 1;
+
+// record status, as in the local pool: ok, failed (runtime_error), bad input (InputError)
+enum : std::uint8_t { kOk = 0, kFailed = 1, kBadInput = 2 };
+
+// one record per unit this rank ran: [unit i32][status u8][length u64][bytes]
+void AppendRecord(std::string& out, std::int32_t unit, std::uint8_t status,
+                  const std::string& bytes) {
+  const std::uint64_t size = bytes.size();
+  out.append(reinterpret_cast<const char*>(&unit), sizeof unit);
+  out.push_back(static_cast<char>(status));
+  out.append(reinterpret_cast<const char*>(&size), sizeof size);
+  out.append(bytes);
+}
+
+void CheckSame(int value, const char* what) {
+  int lo = value, hi = value;
+  MPI_Allreduce(&value, &lo, 1, MPI_INT, MPI_MIN, MPI_COMM_WORLD);
+  MPI_Allreduce(&value, &hi, 1, MPI_INT, MPI_MAX, MPI_COMM_WORLD);
+  if (lo != hi)
+    throw std::runtime_error(std::string("MPI RunUnits: ranks disagree on ") + what + " (" +
+                             std::to_string(lo) + " vs " + std::to_string(hi) +
+                             "); every rank must run the same command");
+}
+
+std::vector<std::string> MpiRunUnits(int num_units, const learning::UnitWork& work,
+                                     const learning::PoolOptions& opts) {
+  // all ranks must make the same calls, or the collectives below would pair up wrongly
+  CheckSame(num_units, "the number of work units");
+
+  // this rank's share: units rank, rank + size, ...; stop at the first failing unit
+  std::string mine;
+  const int own_total = num_units > g_rank ? (num_units - g_rank + g_size - 1) / g_size : 0;
+  int own_done = 0;
+  for (int unit = g_rank; unit < num_units; unit += g_size) {
+    std::uint8_t status = kOk;
+    std::string bytes;
+    try {
+      bytes = work(unit);
+    } catch (const robot_models::InputError& e) {
+      status = kBadInput;
+      bytes = e.what();
+    } catch (const std::exception& e) {
+      status = kFailed;
+      bytes = "work unit " + std::to_string(unit) + " threw: " + e.what();
+    } catch (...) {
+      status = kFailed;
+      bytes = "work unit " + std::to_string(unit) +
+              " threw: an exception not derived from std::exception";
+    }
+    AppendRecord(mine, unit, status, bytes);
+    if (status != kOk) break;
+    // under MPI the progress is this rank's share: (its units done, its units)
+    if (opts.on_progress) opts.on_progress(++own_done, own_total);
+  }
+
+  // gather every rank's records to every rank; MPI counts are int, so refuse more than 2 GiB
+  const int my_size = mine.size() > static_cast<std::size_t>(INT_MAX) ? -1
+                                                                       : static_cast<int>(mine.size());
+  std::vector<int> sizes(g_size);
+  MPI_Allgather(&my_size, 1, MPI_INT, sizes.data(), 1, MPI_INT, MPI_COMM_WORLD);
+  std::vector<int> offsets(g_size);
+  long long total = 0;
+  for (int r = 0; r < g_size; ++r) {
+    if (sizes[r] < 0 || total + sizes[r] > INT_MAX)
+      throw std::runtime_error("MPI RunUnits: results exceed 2 GiB in one call; use smaller units");
+    offsets[r] = static_cast<int>(total);
+    total += sizes[r];
+  }
+  std::string all(static_cast<std::size_t>(total), '\0');
+  MPI_Allgatherv(mine.data(), my_size, MPI_BYTE, all.data(), sizes.data(), offsets.data(), MPI_BYTE,
+                 MPI_COMM_WORLD);
+
+  // every rank parses the same bytes, so every rank returns or throws alike
+  std::vector<std::string> results(num_units);
+  std::vector<char> have(num_units, 0);
+  int error_unit = -1;
+  std::uint8_t error_status = kOk;
+  std::string error_text;
+  constexpr std::size_t kHeader = sizeof(std::int32_t) + 1 + sizeof(std::uint64_t);
+  for (std::size_t p = 0; p < all.size();) {
+    std::int32_t unit = 0;
+    std::uint64_t size = 0;
+    if (all.size() - p < kHeader) throw std::runtime_error("MPI RunUnits: truncated record");
+    std::memcpy(&unit, all.data() + p, sizeof unit);
+    const auto status = static_cast<std::uint8_t>(all[p + sizeof unit]);
+    std::memcpy(&size, all.data() + p + sizeof unit + 1, sizeof size);
+    p += kHeader;
+    if (unit < 0 || unit >= num_units || all.size() - p < size)
+      throw std::runtime_error("MPI RunUnits: malformed record");
+    std::string bytes = all.substr(p, size);
+    p += size;
+    if (status == kOk) {
+      results[unit] = std::move(bytes);
+      have[unit] = 1;
+    } else if (error_unit < 0 || unit < error_unit) {
+      // report the lowest failing unit, the same one on every rank
+      error_unit = unit;
+      error_status = status;
+      error_text = std::move(bytes);
+    }
+  }
+  if (error_unit >= 0) {
+    if (error_status == kBadInput) throw robot_models::InputError(error_text);
+    throw std::runtime_error(error_text);
+  }
+  for (int unit = 0; unit < num_units; ++unit)
+    if (!have[unit])
+      throw std::runtime_error("MPI RunUnits: no result for work unit " + std::to_string(unit));
+  if (opts.on_progress && own_total < num_units) opts.on_progress(num_units, num_units);
+  return results;
+}
+
+}  // namespace
+
+bool InitMpiIfLaunched(int* argc, char*** argv) {
+  if (!LaunchedByMpirun()) return false;
+  int initialized = 0;
+  MPI_Initialized(&initialized);
+  if (!initialized) MPI_Init(argc, argv);
+  MPI_Comm_rank(MPI_COMM_WORLD, &g_rank);
+  MPI_Comm_size(MPI_COMM_WORLD, &g_size);
+  g_active = true;
+  learning::SetUnitRunner(MpiRunUnits);
+  return true;
+}
+
+bool MpiActive() { return g_active; }
+int MpiRank() { return g_rank; }
+int MpiSize() { return g_size; }
+bool IsOutputRank() { return g_rank == 0; }
+
+void FinalizeMpi() {
+  if (!g_active) return;
+  learning::SetUnitRunner({});
+  int finalized = 0;
+  MPI_Finalized(&finalized);
+  if (!finalized) MPI_Finalize();
+  g_active = false;
+  g_rank = 0;
+  g_size = 1;
+}
+
+void AbortMpi(int status) {
+  if (!g_active) return;
+  MPI_Abort(MPI_COMM_WORLD, status);
+  std::_Exit(status);  // MPI_Abort does not return; this is belt and braces
+}
+
+#else  // no MPI in this build
+
+bool InitMpiIfLaunched(int*, char***) {
+  const char* size = std::getenv("OMPI_COMM_WORLD_SIZE");
+  if (LaunchedByMpirun() && size != nullptr && std::atoi(size) > 1)
+    throw std::runtime_error(
+        "started by mpirun with " + std::string(size) +
+        " ranks, but this kicklab was built without MPI (install libopenmpi-dev and rebuild), "
+        "so every rank would run the whole job; run it without mpirun and use --jobs");
+  return false;
+}
+
+bool MpiActive() { return false; }
+int MpiRank() { return 0; }
+int MpiSize() { return 1; }
+bool IsOutputRank() { return true; }
+void FinalizeMpi() {}
+void AbortMpi(int) {}
+
+#endif
+
+}  // namespace tools
