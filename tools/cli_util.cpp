@@ -36,3 +36,15 @@ double RequireFinite(const std::string& flag, double v) {
 }
 
 }  // namespace tools
+
+#include <unistd.h>
+
+namespace tools {
+void RequireWritableFolder(const std::string& flag, const std::string& path) {
+  const std::size_t slash = path.rfind('/');
+  const std::string folder = slash == std::string::npos ? "." : path.substr(0, slash + 1);
+  if (path.empty() || path.back() == '/' || access(folder.c_str(), W_OK) != 0)
+    throw robot_models::InputError(flag + ": '" + path + "': expected a file in an existing, "
+                                   "writable folder");
+}
+}  // namespace tools

@@ -11,3 +11,9 @@ std::vector<double> ParseNumberList(const std::string& flag, const std::string& 
 double RequireFinite(const std::string& flag, double v);
 
 }  // namespace tools
+
+namespace tools {
+// InputError naming the flag unless the folder that would hold `path` exists and is writable, so a
+// long run does not fail at its very end
+void RequireWritableFolder(const std::string& flag, const std::string& path);
+}  // namespace tools

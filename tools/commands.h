@@ -15,5 +15,8 @@ void AddInspectCommand(CLI::App& app);
 void AddSimulateCommand(CLI::App& app);
 void AddBenchCommand(CLI::App& app);
 void AddKickCommand(CLI::App& app);
+void AddPhase1Command(CLI::App& app);
+void AddPhase2Command(CLI::App& app);
+void AddGoalieCommand(CLI::App& app);
 
 }  // namespace tools

@@ -25,6 +25,9 @@ int main(int argc, char** argv) {
   tools::AddSimulateCommand(app);
   tools::AddBenchCommand(app);
   tools::AddKickCommand(app);
+  tools::AddPhase1Command(app);
+  tools::AddPhase2Command(app);
+  tools::AddGoalieCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,80 @@
+// kicklab goalie: the goalie dive alone, in the real-server setup of goalie-dive.md, measured the
+// same way (torso-down time, lateral reach over time) and printed beside the server's figures.
+#include <nlohmann/json.hpp>
+
+#include <cstdio>
+
+#include "learning/atomic_file.h"
+#include "robot_models/input_error.h"
+#include "sim/dive_trial.h"
+#include "sim/scenarios.h"
+#include "tools/commands.h"
+
+namespace tools {
+namespace {
+
+struct GoalieOptions {
+  std::string dive = "left";
+  std::string csv;
+  bool json = false;
+};
+
+// rcssserver3d 0.7.3, goalie-dive.md "What it did"
+constexpr double kServerBelowS = 0.42;
+constexpr double kServerReachM[] = {0.27, 0.56, 0.89, 0.97, 0.97};
+
+void Run(const GoalieOptions& o) {
+  sim::DiveTrialOptions opts;
+  if (o.dive == "left") {
+    opts.side = sim::Side::kLeft;
+  } else if (o.dive == "right") {
+    opts.side = sim::Side::kRight;
+  } else {
+    throw robot_models::InputError("--dive: '" + o.dive + "': expected left or right");
+  }
+  auto world = sim::MakeDefaultWorld(1);
+  const sim::GoalieSkills skills = sim::LoadGoalieSkills(world->Model());
+  const sim::DiveTrialResult r = sim::RunDiveTrial(*world, 0, skills, opts);
+  if (r.status != sim::StepStatus::kOk) {
+    std::fprintf(stderr, "kicklab goalie: numerical trouble in the physics step\n");
+    ExitStatus() = 1;
+  }
+  if (!o.csv.empty()) learning::WriteFileAtomically(o.csv, sim::DiveCsv(r));
+  if (o.json) {
+    nlohmann::json j;
+    j["torso_below_0_25_s"] = r.torso_below_s < 0 ? nlohmann::json(nullptr)
+                                                  : nlohmann::json(r.torso_below_s);
+    j["reach_m"] = r.reach_m;
+    std::printf("%s\n", j.dump().c_str());
+    return;
+  }
+  std::printf("goalie dive %s from (%.2f, %.2f), torso z at t = 0: %.3f m\n", o.dive.c_str(),
+              opts.x_m, opts.y_m, r.torso_start_W.z());
+  std::printf("  %-22s %9s %9s\n", "", "kicklab", "server");
+  if (r.torso_below_s < 0) {
+    std::printf("  %-22s %9s %9.2f\n", "torso below 0.25 m s", "never", kServerBelowS);
+  } else {
+    std::printf("  %-22s %9.2f %9.2f\n", "torso below 0.25 m s", r.torso_below_s, kServerBelowS);
+  }
+  for (std::size_t i = 0; i < r.reach_m.size(); ++i) {
+    char name[32];
+    std::snprintf(name, sizeof name, "reach at %.1f s m", opts.reach_times_s[i]);
+    std::printf("  %-22s %9.3f %9.2f\n", name, r.reach_m[i], kServerReachM[i]);
+  }
+  std::printf("  final torso (%.3f, %.3f, %.3f); server (-14.60, %.2f, 0.135)\n",
+              r.torso_final_W.x(), r.torso_final_W.y(), r.torso_final_W.z(),
+              opts.side == sim::Side::kLeft ? 0.70 : -0.70);
+}
+
+}  // namespace
+
+void AddGoalieCommand(CLI::App& app) {
+  auto o = std::make_shared<GoalieOptions>();
+  auto* cmd = app.add_subcommand("goalie", "run the goalie dive alone and compare it with the real server");
+  cmd->add_option("--dive", o->dive, "left | right (default left)");
+  cmd->add_option("--csv", o->csv, "write one row per cycle: t_s, torso x y z, reach");
+  cmd->add_flag("--json", o->json, "print one JSON object");
+  cmd->callback([o] { Run(*o); });
+}
+
+}  // namespace tools

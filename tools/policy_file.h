@@ -1,0 +1,32 @@
+#pragma once
+// The phase-2 policy file (a kicklab table of kind "policy" with the Q-table in a binary sidecar,
+// docs/table-format.md) and the Q-learner's checkpoint file.
+#include <string>
+#include <vector>
+
+#include "learning/q_learning.h"
+#include "learning/table_file.h"
+#include "tools/scoring.h"
+
+namespace tools {
+
+struct Policy {
+  learning::TableHeader header;
+  Stand stand;
+  std::string goalie;  // the goalie it was learned against
+  std::vector<int> start_blocks;
+  learning::QTable table;
+  nlohmann::json payload;
+};
+
+void WritePolicy(const std::string& path, const learning::QLearner& learner,
+                 const std::vector<int>& start_blocks, const Stand& stand,
+                 const learning::TableHeader& header);
+Policy ReadPolicy(const std::string& path);
+
+void WriteLearnerCheckpoint(const std::string& path, const learning::QLearner& learner,
+                            const learning::TableHeader& header);
+// the checkpoint's config must equal `config` except for the episode count
+learning::QLearner ReadLearnerCheckpoint(const std::string& path, const nlohmann::json& config);
+
+}  // namespace tools

@@ -1,0 +1,34 @@
+#include "tools/table_util.h"
+
+#include "sim/physics_fingerprint.h"
+#include "tools/commands.h"
+
+namespace tools {
+
+learning::TableHeader MakeHeader(learning::TableKind kind, std::uint64_t seed,
+                                 const nlohmann::json& config, const sim::KickContext& context) {
+  learning::TableHeader h;
+  h.kind = kind;
+  h.command_line = CommandLine();
+  h.seed = seed;
+  h.config = config;
+  h.physics_fingerprint = sim::PhysicsFingerprint(context);
+  return h;
+}
+
+nlohmann::json ContextConfig(const sim::KickContextOptions& o) {
+  return {{"skill", o.skill},
+          {"goalie", sim::GoalieModeName(o.goalie)},
+          {"latency_cycles", o.latency_cycles}};
+}
+
+sim::KickContextOptions ContextFromConfig(const learning::StrictObject& config) {
+  learning::StrictObject c = config;
+  sim::KickContextOptions o;
+  o.skill = c.String("skill");
+  o.goalie = sim::ParseGoalieMode(c.String("goalie"));
+  o.latency_cycles = static_cast<int>(c.Integer("latency_cycles", 0, 10));
+  return o;
+}
+
+}  // namespace tools
