@@ -477,6 +477,10 @@ void World::Restore(const WorldSnapshot& s) {
     dBodySetPosition(id, b.p_W.x(), b.p_W.y(), b.p_W.z());
     const dQuaternion q = {b.q_WB.w(), b.q_WB.x(), b.q_WB.y(), b.q_WB.z()};
     dBodySetQuaternion(id, q);
+    // dBodySetQuaternion renormalises, which can change the last bits: put the saved bits back
+    dReal* q_body = const_cast<dReal*>(dBodyGetQuaternion(id));
+    for (int i = 0; i < 4; ++i) q_body[i] = q[i];
+    dQtoR(q_body, const_cast<dReal*>(dBodyGetRotation(id)));
     dBodySetLinearVel(id, b.v_W.x(), b.v_W.y(), b.v_W.z());
     dBodySetAngularVel(id, b.w_W.x(), b.w_W.y(), b.w_W.z());
     dBodySetForce(id, 0, 0, 0);

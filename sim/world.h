@@ -24,7 +24,8 @@ struct BodyState {
   bool enabled = true;
 };
 
-// everything that determines the future of a world: restoring it replays bit-identically
+// everything that determines the future of a world: restoring it replays bit-identically, except
+// that ODE's auto-disable idle counters (not reachable through its API) restart on Restore
 struct WorldSnapshot {
   std::vector<BodyState> bodies;      // ball, then every robot's bodies in model order
   std::vector<double> motor_velocity; // every robot's hinge targets, rad/s

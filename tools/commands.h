@@ -17,6 +17,7 @@ void AddBenchCommand(CLI::App& app);
 void AddKickCommand(CLI::App& app);
 void AddPhase1Command(CLI::App& app);
 void AddPhase2Command(CLI::App& app);
+void AddEvaluateCommand(CLI::App& app);
 void AddGoalieCommand(CLI::App& app);
 
 }  // namespace tools

@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
   tools::AddKickCommand(app);
   tools::AddPhase1Command(app);
   tools::AddPhase2Command(app);
+  tools::AddEvaluateCommand(app);
   tools::AddGoalieCommand(app);
   try {
     app.parse(argc, argv);

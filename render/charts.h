@@ -1,0 +1,50 @@
+#pragma once
+// 2-D charts as images: the phase-2 policy map (a top view of the field drawn by the renderer, with
+// text and a colour scale added in software) and the phase-1 fitness map (drawn in software).
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "render/image.h"
+#include "sim/specs.h"
+
+namespace render {
+
+// the chart colour scale for a value in [0,1]: dark purple (0) through red and orange to pale
+// yellow (1), piecewise linear through five samples of matplotlib's "inferno" map
+Eigen::Vector4f ValueColour(double value01);
+
+struct PolicyMapBlock {
+  double x_min = 0, x_max = 0, y_min = 0, y_max = 0;  // the block's area on the field, m (min < max)
+  double angle_rad = 0;  // greedy kick angle: 0 = toward +x, positive toward +y
+  double value01 = 0;    // success probability or normalised Q, [0,1]
+  bool learned = false;  // false: drawn greyed out, no arrow
+};
+
+// a top view of the blocks' area together with the +x goal (the whole field if there are no blocks)
+// with one arrow per learned block coloured by value01, a colour scale bar, the title on top and a
+// legend naming value_label at the bottom. Throws robot_models::InputError on a block with min >= max,
+// a non-finite angle, a value outside [0,1], or an image smaller than 160×120.
+Image RenderPolicyMap(const std::vector<PolicyMapBlock>& blocks, const sim::FieldSpec& field,
+                      const std::string& title, const std::string& value_label, int w, int h);
+
+struct Phase1Point {
+  double radius = 0, offset = 0;  // kick stand parameters, m
+  double fitness = 0;
+  bool accepted = false;  // accepted by the annealing (part of its path)
+  bool is_best = false;
+};
+
+struct Phase1Bounds {
+  double radius_min = 0.1, radius_max = 0.3;    // m
+  double offset_min = 0.05, offset_max = 0.11;  // m
+};
+
+// nearest-sample shading of fitness over (radius, offset), the annealing path through the accepted
+// points in order, rejected points as small dots, the best point ringed, axes with ticks and labels,
+// and a fitness colour bar. Throws robot_models::InputError on bounds with min >= max, a point outside
+// the bounds or with a non-finite value, or an image smaller than 160×120.
+Image RenderPhase1Map(const std::vector<Phase1Point>& points, const Phase1Bounds& bounds, int w, int h,
+                      const std::string& title = "PHASE 1: FITNESS OVER KICK STAND POSITION");
+
+}  // namespace render

@@ -1,0 +1,125 @@
+#include "render/charts.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <vector>
+
+#include "robot_models/input_error.h"
+
+namespace render {
+namespace {
+
+bool Near(const uint8_t* p, const Eigen::Vector4f& c, int tol) {
+  for (int k = 0; k < 3; ++k)
+    if (std::abs(p[k] - ToByte(c[k])) > tol) return false;
+  return true;
+}
+
+int CountColour(const Image& im, const Eigen::Vector4f& c, int tol) {
+  int n = 0;
+  for (int y = 0; y < im.h; ++y)
+    for (int x = 0; x < im.w; ++x) n += Near(im.At(x, y), c, tol);
+  return n;
+}
+
+TEST(ChartsTest, ValueColourRunsDarkToBright) {
+  const Eigen::Vector4f lo = ValueColour(0), mid = ValueColour(0.5), hi = ValueColour(1);
+  EXPECT_LT(lo.head<3>().sum(), 0.1f);
+  EXPECT_GT(hi.head<3>().sum(), 2.5f);
+  EXPECT_GT(mid[0], mid[2]);
+  EXPECT_EQ(ValueColour(2), hi);  // clamped
+}
+
+TEST(ChartsTest, PolicyMapDrawsArrowsInValueColour) {
+  std::vector<PolicyMapBlock> blocks;
+  blocks.push_back({8, 10, -1, 1, 0.0, 0.9, true});
+  blocks.push_back({10, 12, -1, 1, 0.0, 0.0, false});
+  const Image a = RenderPolicyMap(blocks, sim::FieldSpec{}, "policy test", "success", 320, 240);
+  ASSERT_EQ(a.w, 320);
+  ASSERT_EQ(a.h, 240);
+  // the arrow colour appears (the colour bar holds a few rows of it too, so compare to a map without arrows)
+  blocks[0].learned = false;
+  const Image b = RenderPolicyMap(blocks, sim::FieldSpec{}, "policy test", "success", 320, 240);
+  EXPECT_GT(CountColour(a, ValueColour(0.9), 4), CountColour(b, ValueColour(0.9), 4) + 20);
+  // deterministic
+  EXPECT_EQ(a.rgba, RenderPolicyMap({{8, 10, -1, 1, 0.0, 0.9, true}, {10, 12, -1, 1, 0.0, 0.0, false}},
+                                    sim::FieldSpec{}, "policy test", "success", 320, 240)
+                        .rgba);
+}
+
+struct Extent {
+  int x_min = 1 << 30, x_max = -1, y_min = 1 << 30, y_max = -1;
+  int n = 0;
+  std::vector<int> per_row, per_column;  // ink counts
+};
+
+Extent ColourExtent(const Image& im, const Eigen::Vector4f& c, int x_limit) {
+  Extent e;
+  e.per_row.assign(im.h, 0);
+  e.per_column.assign(im.w, 0);
+  for (int y = 0; y < im.h; ++y)
+    for (int x = 0; x < x_limit; ++x)
+      if (Near(im.At(x, y), c, 4)) {
+        e.x_min = std::min(e.x_min, x), e.x_max = std::max(e.x_max, x);
+        e.y_min = std::min(e.y_min, y), e.y_max = std::max(e.y_max, y);
+        ++e.per_row[y], ++e.per_column[x], ++e.n;
+      }
+  return e;
+}
+
+TEST(ChartsTest, PolicyMapArrowPointsAlongAngle) {
+  // one big block; the colour bar on the right is left out of the search
+  const Eigen::Vector4f c = ValueColour(1.0);
+  const Image up = RenderPolicyMap({{6, 12, -3, 3, M_PI / 2, 1.0, true}}, sim::FieldSpec{}, "", "q", 320, 240);
+  const Extent u = ColourExtent(up, c, 240);
+  ASSERT_GT(u.n, 20);
+  EXPECT_GT(u.y_max - u.y_min, 2 * (u.x_max - u.x_min));
+  // the head (the widest row) is at the top: +y is up in the image
+  const int widest_row = static_cast<int>(std::max_element(u.per_row.begin(), u.per_row.end()) - u.per_row.begin());
+  EXPECT_LT(widest_row, (u.y_min + u.y_max) / 2);
+  const Image right = RenderPolicyMap({{6, 12, -3, 3, 0.0, 1.0, true}}, sim::FieldSpec{}, "", "q", 320, 240);
+  const Extent r = ColourExtent(right, c, 240);
+  ASSERT_GT(r.n, 20);
+  EXPECT_GT(r.x_max - r.x_min, 2 * (r.y_max - r.y_min));
+  const int widest_column =
+      static_cast<int>(std::max_element(r.per_column.begin(), r.per_column.end()) - r.per_column.begin());
+  EXPECT_GT(widest_column, (r.x_min + r.x_max) / 2);  // +x is to the right
+}
+
+TEST(ChartsTest, PolicyMapRejectsBadBlocks) {
+  const sim::FieldSpec f;
+  EXPECT_THROW(RenderPolicyMap({{1, 1, 0, 1, 0, 0.5, true}}, f, "", "", 320, 240), robot_models::InputError);
+  EXPECT_THROW(RenderPolicyMap({{0, 1, 0, 1, 0, 1.5, true}}, f, "", "", 320, 240), robot_models::InputError);
+  EXPECT_THROW(RenderPolicyMap({{0, 1, 0, 1, NAN, 0.5, true}}, f, "", "", 320, 240), robot_models::InputError);
+  EXPECT_THROW(RenderPolicyMap({}, f, "", "", 100, 50), robot_models::InputError);
+  EXPECT_NO_THROW(RenderPolicyMap({}, f, "empty", "", 160, 120));
+}
+
+TEST(ChartsTest, Phase1MapShadesByFitnessAndMarksBest) {
+  std::vector<Phase1Point> pts = {{0.12, 0.06, 0.0, true, false},
+                                  {0.20, 0.08, 0.5, true, false},
+                                  {0.28, 0.10, 1.0, true, true},
+                                  {0.28, 0.06, 0.2, false, false}};
+  const Image im = RenderPhase1Map(pts, Phase1Bounds{}, 320, 240);
+  ASSERT_EQ(im.w, 320);
+  // nearest-sample shading shows the lowest and highest fitness colours over large areas
+  EXPECT_GT(CountColour(im, ValueColour(0.0), 2), 1000);
+  EXPECT_GT(CountColour(im, ValueColour(1.0), 2), 1000);
+  // the best ring colour is drawn; without a best point it is not
+  const Eigen::Vector4f ring{0.2f, 1.0f, 0.4f, 1};
+  EXPECT_GT(CountColour(im, ring, 10), 10);
+  pts[2].is_best = false;
+  EXPECT_EQ(CountColour(RenderPhase1Map(pts, Phase1Bounds{}, 320, 240), ring, 10), 0);
+}
+
+TEST(ChartsTest, Phase1MapRejectsBadInput) {
+  EXPECT_THROW(RenderPhase1Map({{0.5, 0.08, 1, true, false}}, Phase1Bounds{}, 320, 240), robot_models::InputError);
+  EXPECT_THROW(RenderPhase1Map({{0.2, 0.08, NAN, true, false}}, Phase1Bounds{}, 320, 240), robot_models::InputError);
+  EXPECT_THROW(RenderPhase1Map({}, Phase1Bounds{0.3, 0.1, 0.05, 0.11}, 320, 240), robot_models::InputError);
+  EXPECT_NO_THROW(RenderPhase1Map({}, Phase1Bounds{}, 160, 120));
+}
+
+}  // namespace
+}  // namespace render

@@ -1,0 +1,223 @@
+// kicklab evaluate --table3: the seed paper's Table III protocol in physics, beside the paper.
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <functional>
+#include <sstream>
+
+#include "learning/atomic_file.h"
+#include "learning/baseline.h"
+#include "learning/kick_actions.h"
+#include "robot_models/input_error.h"
+#include "sim/kick_batch.h"
+#include "tools/cli_util.h"
+#include "tools/commands.h"
+#include "tools/policy_file.h"
+#include "tools/table_util.h"
+
+namespace tools {
+namespace {
+
+struct EvaluateOptions {
+  std::string policy = "policy.json";
+  bool table3 = false;
+  std::string points;  // optional subset "X,Y;X,Y" of the Table III points
+  std::string goalie;  // default: the goalie the policy was learned against
+  int set_kicks = 10;
+  int test_kicks = 100;
+  int max_kicks = 10;
+  std::uint64_t seed = 1;
+  int jobs = 0;
+  std::string out = "report.json";
+  bool quiet = false;
+};
+
+std::uint64_t Seed(std::uint64_t seed, std::uint64_t a, std::uint64_t b, std::uint64_t c) {
+  return learning::Rng::ForStream(seed, (a << 40) ^ (b << 20) ^ c).NextU64();
+}
+
+// many kick chains at once, one kick of every live chain per round; a chain ends on a goal, a
+// failure, or after max_kicks kicks
+struct Chain {
+  double x, y;
+  int kicks = 0;
+  bool done = false, scored = false;
+};
+using AimFn = std::function<double(double x, double y)>;
+
+void RunChains(sim::KickContext& ctx, const Stand& stand, std::vector<Chain>& chains,
+               const AimFn& aim, int max_kicks, std::uint64_t seed, int jobs) {
+  for (int round = 0; round < max_kicks; ++round) {
+    std::vector<int> live;
+    std::vector<sim::KickScenario> scenarios;
+    for (int i = 0; i < static_cast<int>(chains.size()); ++i) {
+      if (chains[i].done) continue;
+      live.push_back(i);
+      scenarios.push_back(ScenarioFor(stand, chains[i].x, chains[i].y, aim(chains[i].x, chains[i].y),
+                                      Seed(seed, i, round, 7)));
+    }
+    if (live.empty()) return;
+    const auto outcomes = sim::RunKicks(ctx, scenarios, jobs);
+    for (std::size_t k = 0; k < live.size(); ++k) {
+      Chain& c = chains[live[k]];
+      const learning::KickOutcomeLite lite = ToLite(outcomes[k]);
+      ++c.kicks;
+      c.x = lite.final_x;
+      c.y = lite.final_y;
+      if (lite.terminal == learning::KickTerminal::kGoal) c.done = c.scored = true;
+      if (lite.terminal == learning::KickTerminal::kFail) c.done = true;
+    }
+  }
+}
+
+// the goalie's position as the hand-coded striker perceives it at kick time
+double GoalieY(sim::GoalieMode mode, double bx, double by) {
+  if (mode != sim::GoalieMode::kDiving) return 0.0;
+  const double dx = bx - 15.0;
+  const double norm = std::hypot(dx, by);
+  if (dx > -1e-6 || norm < 1e-9) return 0.0;
+  const double s = std::min(0.5 / (-dx / norm), 1.5);
+  return s * by / norm;
+}
+
+void Run(const EvaluateOptions& o) {
+  if (!o.table3) throw robot_models::InputError("evaluate: expected --table3 (the only protocol)");
+  RequireWritableFolder("--out", o.out);
+  const Policy policy = ReadPolicy(o.policy);
+  sim::KickContextOptions ctx_opts;
+  ctx_opts.skill = policy.stand.skill;
+  ctx_opts.goalie = sim::ParseGoalieMode(o.goalie.empty() ? policy.goalie : o.goalie);
+  sim::KickContext ctx(ctx_opts);
+  const learning::FieldGrid grid;
+
+  std::vector<TablePoint> points;
+  if (o.points.empty()) {
+    points = Table3Points();
+  } else {
+    for (int b : ParseBlocks(o.points, grid)) {
+      bool found = false;
+      for (const auto& p : Table3Points())
+        if (grid.BlockContaining(p.x, p.y) == b) points.push_back(p), found = true;
+      if (!found) throw robot_models::InputError("--points: expected Table III points (X in 10..13, Y in {0, 2})");
+    }
+  }
+  const auto t0 = std::chrono::steady_clock::now();
+  nlohmann::json entries = nlohmann::json::array();
+  for (std::size_t pi = 0; pi < points.size(); ++pi) {
+    const TablePoint& p = points[pi];
+    const int block = grid.BlockContaining(p.x, p.y);
+    // successful parameter sets: angles that score in every one of set_kicks test kicks (an angle
+    // is dropped at its first miss, so most cost one kick)
+    std::vector<char> alive(learning::kNumActions, 1);
+    int set_kick_count = 0;
+    for (int k = 0; k < o.set_kicks; ++k) {
+      std::vector<int> angles;
+      std::vector<sim::KickScenario> scenarios;
+      for (int a = 0; a < learning::kNumActions; ++a) {
+        if (!alive[a]) continue;
+        learning::Rng rng(Seed(o.seed, pi, a, k));
+        const auto ball = grid.UniformPointIn(block, rng);
+        angles.push_back(a);
+        scenarios.push_back(ScenarioFor(policy.stand, ball.x(), ball.y(),
+                                        learning::AngleOfAction(a), rng.NextU64()));
+      }
+      const auto outcomes = sim::RunKicks(ctx, scenarios, o.jobs);
+      set_kick_count += static_cast<int>(outcomes.size());
+      for (std::size_t i = 0; i < outcomes.size(); ++i)
+        if (ToLite(outcomes[i]).terminal != learning::KickTerminal::kGoal) alive[angles[i]] = 0;
+    }
+    int successful = 0;
+    for (char a : alive) successful += a;
+
+    // the learned greedy policy and the hand-coded kick from the same random starts
+    std::vector<Chain> starts;
+    for (int t = 0; t < o.test_kicks; ++t) {
+      learning::Rng rng(Seed(o.seed + 1, pi, t, 0));
+      const auto ball = grid.UniformPointIn(block, rng);
+      starts.push_back(Chain{ball.x(), ball.y()});
+    }
+    std::vector<Chain> learned = starts, handcoded = starts;
+    RunChains(ctx, policy.stand, learned, [&](double x, double y) {
+      const int b = grid.BlockOf(x, y);
+      return learning::AngleOfAction(b < 0 ? learning::kStraightAction : policy.table.GreedyAction(b));
+    }, o.max_kicks, Seed(o.seed + 2, pi, 0, 0), o.jobs);
+    RunChains(ctx, policy.stand, handcoded, [&](double x, double y) {
+      return learning::HandCodedKick(x, y, GoalieY(ctx_opts.goalie, x, y)).angle;
+    }, o.max_kicks, Seed(o.seed + 2, pi, 0, 0), o.jobs);
+    auto rate = [](const std::vector<Chain>& cs) {
+      int s = 0;
+      for (const auto& c : cs) s += c.scored ? 1 : 0;
+      return cs.empty() ? 0.0 : 100.0 * s / cs.size();
+    };
+    int test_kicks = 0;
+    for (const auto& c : learned) test_kicks += c.kicks;
+    const auto centre = grid.Centre(block);
+    entries.push_back({{"x", p.x}, {"y", p.y}, {"block", block},
+                       {"block_centre", {centre.x(), centre.y()}},
+                       {"successful_parameter_sets", successful},
+                       {"learned_success_rate", rate(learned)},
+                       {"handcoded_success_rate", rate(handcoded)},
+                       {"kicks", o.test_kicks},
+                       {"learned_kicks_total", test_kicks},
+                       {"parameter_set_kicks_total", set_kick_count},
+                       {"paper", {{"successful_parameter_sets", p.paper_successful_sets},
+                                  {"success_rate", p.paper_success_rate},
+                                  {"handcoded_success_rate", p.paper_handcoded_rate}}}});
+    if (!o.quiet) {
+      const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+      std::fprintf(stderr, "evaluate: point %zu/%zu (%.1f, %.0f): sets %d, learned %.1f %%, "
+                   "hand-coded %.1f %%  ETA %.0f s\n", pi + 1, points.size(), p.x, p.y, successful,
+                   rate(learned), rate(handcoded), el / (pi + 1) * (points.size() - pi - 1));
+    }
+  }
+  nlohmann::json config = ContextConfig(ctx_opts);
+  config["policy"] = o.policy;
+  config["policy_fingerprint"] = policy.header.physics_fingerprint;
+  config["set_kicks"] = o.set_kicks;
+  config["test_kicks"] = o.test_kicks;
+  config["max_kicks"] = o.max_kicks;
+  const nlohmann::json payload = {{"goalie", sim::GoalieModeName(ctx_opts.goalie)},
+                                  {"rates_unit", "percent"},
+                                  {"points", entries}};
+  learning::WriteTable(o.out, MakeHeader(learning::TableKind::kReport, o.seed, config, ctx), payload);
+
+  std::ostringstream md;
+  md << "# Table III in kicklab (goalie: " << sim::GoalieModeName(ctx_opts.goalie) << ")\n\n"
+     << "Made by `" << CommandLine() << "`. Rates in percent; kicklab's learned and hand-coded rates "
+     << "over " << o.test_kicks << " kicks from random ball positions in the block.\n\n"
+     << "| X | Y | sets (paper) | sets (kicklab) | learned % (paper) | learned % (kicklab) | "
+        "hand-coded % (paper) | hand-coded % (kicklab) |\n|---|---|---|---|---|---|---|---|\n";
+  md.setf(std::ios::fixed);
+  md.precision(1);
+  for (const auto& e : entries)
+    md << "| " << e["x"].get<double>() << " | " << e["y"].get<double>() << " | "
+       << e["paper"]["successful_parameter_sets"].get<int>() << " | "
+       << e["successful_parameter_sets"].get<int>() << " | "
+       << e["paper"]["success_rate"].get<double>() << " | " << e["learned_success_rate"].get<double>()
+       << " | " << e["paper"]["handcoded_success_rate"].get<double>() << " | "
+       << e["handcoded_success_rate"].get<double>() << " |\n";
+  const std::string md_path = o.out.substr(0, o.out.rfind(".json")) + ".md";
+  learning::WriteFileAtomically(md_path, md.str());
+  std::printf("%s", md.str().c_str());
+}
+
+}  // namespace
+
+void AddEvaluateCommand(CLI::App& app) {
+  auto o = std::make_shared<EvaluateOptions>();
+  auto* cmd = app.add_subcommand("evaluate", "evaluate a policy as the seed paper's Table III");
+  cmd->add_option("--policy", o->policy, "phase-2 policy (default policy.json)");
+  cmd->add_flag("--table3", o->table3, "the Table III protocol (required)");
+  cmd->add_option("--points", o->points, "a subset of the Table III points, X,Y[;X,Y...]");
+  cmd->add_option("--goalie", o->goalie, "diving | standing | none (default: the policy's)");
+  cmd->add_option("--set-kicks", o->set_kicks, "test kicks per parameter set (default 10)")->check(CLI::Range(1, 1000));
+  cmd->add_option("--test-kicks", o->test_kicks, "kicks for the success rates (default 100)")->check(CLI::Range(1, 100000));
+  cmd->add_option("--max-kicks", o->max_kicks, "kicks per chain (default 10)")->check(CLI::Range(1, 100));
+  cmd->add_option("--seed", o->seed, "seed (default 1)");
+  cmd->add_option("--jobs", o->jobs, "worker processes (default: all cores)")->check(CLI::Range(0, 1024));
+  cmd->add_option("--out", o->out, "report table (default report.json; report.md beside it)");
+  cmd->add_flag("--quiet", o->quiet, "no progress lines");
+  cmd->callback([o] { Run(*o); });
+}
+
+}  // namespace tools
