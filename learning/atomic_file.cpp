@@ -48,8 +48,16 @@ std::string TempPathFor(const std::string& path) {
   return (p.parent_path() / name).string();
 }
 
+namespace {
+bool g_writes_enabled = true;
+}  // namespace
+
+void SetFileWritesEnabled(bool enabled) { g_writes_enabled = enabled; }
+bool FileWritesEnabled() { return g_writes_enabled; }
+
 void WriteFileAtomically(const std::string& path, std::string_view bytes,
                          const BeforeRenameHook& before_rename) {
+  if (!g_writes_enabled) return;
   if (std::filesystem::path(path).filename().empty()) {
     throw InputError(path + ": cannot write: not a file name");
   }

@@ -15,6 +15,11 @@ using BeforeRenameHook = std::function<void(const std::string& temp_path)>;
 void WriteFileAtomically(const std::string& path, std::string_view bytes,
                          const BeforeRenameHook& before_rename = {});
 
+// Under MPI every rank runs the same command; only the output rank writes. With writes disabled,
+// WriteFileAtomically (and the table writers built on it) do nothing.
+void SetFileWritesEnabled(bool enabled);
+bool FileWritesEnabled();
+
 // The temporary name WriteFileAtomically uses for path in this process.
 std::string TempPathFor(const std::string& path);
 

@@ -177,7 +177,7 @@ void WriteWithSidecar(const std::string& json_path, const TableHeader& header, j
                           {"num_actions", table->NumActions()}};
   }
   WriteTable(json_path, header, payload);
-  if (!old_sidecar.empty() && old_sidecar != new_sidecar) {
+  if (FileWritesEnabled() && !old_sidecar.empty() && old_sidecar != new_sidecar) {
     ::unlink(Beside(json_path, old_sidecar).c_str());  // an orphan left by a crash here is harmless
   }
 }

@@ -8,6 +8,7 @@
 #include "sim/kick_batch.h"
 #include "tools/cli_util.h"
 #include "tools/commands.h"
+#include "tools/policy_eval.h"
 #include "tools/policy_file.h"
 #include "tools/scoring.h"
 #include "tools/table_util.h"
@@ -29,6 +30,7 @@ struct Phase2Options {
   std::string out = "policy.json";
   std::int64_t checkpoint_every = 0;
   bool resume = false;
+  int eval_kicks = 20;
   bool quiet = false;
 };
 
@@ -70,6 +72,7 @@ void Run(const Phase2Options& o) {
   config["max_kicks_per_episode"] = o.max_kicks;
   config["actions"] = learning::kNumActions;
   config["grid"] = {grid.Columns(), grid.Rows()};
+  config["eval_kicks"] = o.eval_kicks;
 
   const std::string checkpoint = o.out + ".checkpoint.json";
   learning::QLearner learner =
@@ -105,7 +108,11 @@ void Run(const Phase2Options& o) {
                    100.0 * learner.RecentGoalRate(), eta);
     }
   }
-  WritePolicy(o.out, learner, blocks, stand,
+  // a fixed-seed greedy check per start block, for `kicklab regress`
+  std::vector<int> check_blocks(blocks.begin(), blocks.begin() + std::min<std::size_t>(blocks.size(), 64));
+  const nlohmann::json evaluated =
+      EvaluateGreedy(ctx, learner.Table(), stand, check_blocks, o.eval_kicks, o.seed, o.jobs);
+  WritePolicy(o.out, learner, blocks, stand, evaluated,
               MakeHeader(learning::TableKind::kPolicy, o.seed, config, ctx));
   std::printf("phase2: %lld episodes, %lld kicks, %lld goals (%.1f %%); wrote %s\n",
               static_cast<long long>(learner.EpisodesCompleted()),
@@ -134,6 +141,7 @@ void AddPhase2Command(CLI::App& app) {
   cmd->add_option("--out", o->out, "policy table (default policy.json; Q-table sidecar beside it)");
   cmd->add_option("--checkpoint-every", o->checkpoint_every, "write OUT.checkpoint.json every N episodes")->check(CLI::Range(std::int64_t{0}, std::int64_t{1} << 40));
   cmd->add_flag("--resume", o->resume, "continue from OUT.checkpoint.json");
+  cmd->add_option("--eval-kicks", o->eval_kicks, "greedy check kicks per start block, stored for regress (default 20)")->check(CLI::Range(1, 100000));
   cmd->add_flag("--quiet", o->quiet, "no progress lines");
   cmd->callback([o] { Run(*o); });
 }

@@ -18,6 +18,8 @@ void AddKickCommand(CLI::App& app);
 void AddPhase1Command(CLI::App& app);
 void AddPhase2Command(CLI::App& app);
 void AddEvaluateCommand(CLI::App& app);
+void AddRegressCommand(CLI::App& app);
 void AddGoalieCommand(CLI::App& app);
+void AddRenderCommand(CLI::App& app);
 
 }  // namespace tools

@@ -4,7 +4,9 @@
 #include <string>
 
 #include "robot_models/input_error.h"
+#include "learning/atomic_file.h"
 #include "tools/commands.h"
+#include "tools/mpi_units.h"
 
 namespace tools {
 int& ExitStatus() {
@@ -17,7 +19,21 @@ std::string g_command_line;
 const std::string& CommandLine() { return g_command_line; }
 }  // namespace tools
 
+namespace {
+// under mpirun every rank runs the same command; only rank 0 prints and writes files
+int Finish(int status) {
+  if (status != 0 && tools::MpiSize() > 1) tools::AbortMpi(status);
+  tools::FinalizeMpi();
+  return status;
+}
+}  // namespace
+
 int main(int argc, char** argv) {
+  tools::InitMpiIfLaunched(&argc, &argv);
+  if (!tools::IsOutputRank()) {
+    learning::SetFileWritesEnabled(false);
+    if (!std::freopen("/dev/null", "w", stdout) || !std::freopen("/dev/null", "w", stderr)) return 1;
+  }
   for (int i = 0; i < argc; ++i) tools::g_command_line += (i ? " " : "") + std::string(argv[i]);
   CLI::App app{"kicklab: a SimSpark-faithful Nao type-4 kick and scoring trainer"};
   app.require_subcommand(1);
@@ -28,22 +44,24 @@ int main(int argc, char** argv) {
   tools::AddPhase1Command(app);
   tools::AddPhase2Command(app);
   tools::AddEvaluateCommand(app);
+  tools::AddRegressCommand(app);
   tools::AddGoalieCommand(app);
+  tools::AddRenderCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
-    return app.exit(e);
+    return Finish(app.exit(e));
   } catch (const CLI::CallForAllHelp& e) {
-    return app.exit(e);
+    return Finish(app.exit(e));
   } catch (const CLI::ParseError& e) {
     std::fprintf(stderr, "kicklab: error: %s\n", e.what());
-    return 2;
+    return Finish(2);
   } catch (const robot_models::InputError& e) {
     std::fprintf(stderr, "kicklab: error: %s\n", e.what());
-    return 2;
+    return Finish(2);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "kicklab: failed: %s\n", e.what());
-    return 1;
+    return Finish(1);
   }
-  return tools::ExitStatus();
+  return Finish(tools::ExitStatus());
 }

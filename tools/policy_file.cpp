@@ -7,7 +7,7 @@ namespace tools {
 
 void WritePolicy(const std::string& path, const learning::QLearner& learner,
                  const std::vector<int>& start_blocks, const Stand& stand,
-                 const learning::TableHeader& header) {
+                 const nlohmann::json& evaluated, const learning::TableHeader& header) {
   const learning::QTable& q = learner.Table();
   const learning::FieldGrid& grid = learner.Grid();
   // the greedy action of every visited block, readable without the sidecar
@@ -28,7 +28,8 @@ void WritePolicy(const std::string& path, const learning::QLearner& learner,
       {"episodes", learner.EpisodesCompleted()},
       {"goals", learner.Goals()},
       {"kicks", learner.Kicks()},
-      {"greedy", greedy}};
+      {"greedy", greedy},
+      {"evaluated", evaluated}};
   learning::WriteQTableFile(path, header, payload, q);
 }
 
@@ -54,6 +55,7 @@ Policy ReadPolicy(const std::string& path) {
   payload.Integer("goals");
   payload.Integer("kicks");
   payload.Any("greedy");
+  payload.Any("evaluated");
   payload.RejectUnknownFields();
   learning::StrictObject config(p.header.config, path, "created_by.config");
   p.goalie = config.String("goalie");

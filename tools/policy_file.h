@@ -19,9 +19,10 @@ struct Policy {
   nlohmann::json payload;
 };
 
+// `evaluated`: the fixed-seed greedy check of tools/policy_eval.h
 void WritePolicy(const std::string& path, const learning::QLearner& learner,
                  const std::vector<int>& start_blocks, const Stand& stand,
-                 const learning::TableHeader& header);
+                 const nlohmann::json& evaluated, const learning::TableHeader& header);
 Policy ReadPolicy(const std::string& path);
 
 void WriteLearnerCheckpoint(const std::string& path, const learning::QLearner& learner,
