@@ -3,6 +3,11 @@
 #include <cstdio>
 #include <nlohmann/json.hpp>
 
+#include <sys/resource.h>
+
+#include "learning/rng.h"
+#include "learning/work_pool.h"
+#include "sim/kick_batch.h"
 #include "sim/scenarios.h"
 #include "tools/commands.h"
 
@@ -40,6 +45,51 @@ nlohmann::json BenchStand(int steps) {
   return {{"steps_per_s", steps / wall}, {"sim_s_per_wall_s", steps * 0.02 / wall}};
 }
 
+double PeakRssMb() {
+  rusage u{};
+  getrusage(RUSAGE_SELF, &u);
+  return u.ru_maxrss / 1024.0;  // kB on Linux
+}
+
+// the fixed scenarios shared with the tests: the paper's stand, ball at a Table III point
+std::vector<sim::KickScenario> BenchScenarios(int n, double ball_x) {
+  std::vector<sim::KickScenario> s(n);
+  for (int i = 0; i < n; ++i) {
+    s[i].ball = {ball_x, 0.0};
+    s[i].kick_angle_rad = ball_x > 0 ? 0.02 * (i % 9 - 4) : 0.0;
+    s[i].seed = learning::Rng::ForStream(1, i).NextU64();
+  }
+  return s;
+}
+
+// kick episodes through RunKicks: episodes per wall second and simulated seconds per wall second
+nlohmann::json BenchKicks(sim::GoalieMode goalie, double ball_x, int n, int jobs) {
+  sim::KickContextOptions opts;
+  opts.goalie = goalie;
+  sim::KickContext ctx(opts);
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto outcomes = sim::RunKicks(ctx, BenchScenarios(n, ball_x), jobs);
+  const double wall = Seconds(t0, std::chrono::steady_clock::now());
+  double sim_s = 0;
+  for (const auto& o : outcomes) sim_s += o.cycles * ctx.GetWorld().Physics().step_s;
+  const int cores = jobs == 0 ? learning::OnlineCores() : jobs;
+  return {{"episodes", n},
+          {"episodes_per_s", n / wall},
+          {"sim_s_per_wall_s", sim_s / wall},
+          {"sim_s_per_wall_s_per_core", sim_s / wall / cores},
+          {"mean_episode_sim_s", sim_s / n},
+          {"workers", cores},
+          {"peak_rss_mb", PeakRssMb()}};
+}
+
+void Print(const nlohmann::json& j, bool json) {
+  if (json) {
+    std::printf("%s\n", j.dump().c_str());
+    return;
+  }
+  for (const auto& [k, v] : j.items()) std::printf("  %-28s %s\n", k.c_str(), v.dump().c_str());
+}
+
 }  // namespace
 
 void AddBenchCommand(CLI::App& app) {
@@ -61,6 +111,26 @@ void AddBenchCommand(CLI::App& app) {
     std::printf("standing Nao+ball: %9.0f steps/s  %7.1f sim s per wall s\n",
                 j["nao_and_ball"]["steps_per_s"].get<double>(),
                 j["nao_and_ball"]["sim_s_per_wall_s"].get<double>());
+  });
+
+  auto n = std::make_shared<int>(20);
+  auto* k = cmd->add_subcommand("kick", "kick episodes/s: the ut kick at the paper's stand, no goalie, one process");
+  k->add_flag("--json", *json, "print one JSON object");
+  k->add_option("--episodes", *n, "episodes (default 20)")->check(CLI::Range(1, 100000));
+  k->callback([json, n] { Print(BenchKicks(sim::GoalieMode::kNone, 0.0, *n, 1), *json); });
+  auto* e = cmd->add_subcommand("episode", "a full phase-2 kick episode: ball at (12, 0), diving goalie, one process");
+  e->add_flag("--json", *json, "print one JSON object");
+  e->add_option("--episodes", *n, "episodes (default 20)")->check(CLI::Range(1, 100000));
+  e->callback([json, n] { Print(BenchKicks(sim::GoalieMode::kDiving, 12.0, *n, 1), *json); });
+  auto* sc = cmd->add_subcommand("scaling", "speedup of the phase-2 episode at 1 and 2 worker processes");
+  sc->add_flag("--json", *json, "print one JSON object");
+  sc->add_option("--episodes", *n, "episodes per measurement (default 20)")->check(CLI::Range(2, 100000));
+  sc->callback([json, n] {
+    const nlohmann::json one = BenchKicks(sim::GoalieMode::kDiving, 12.0, *n, 1);
+    const nlohmann::json two = BenchKicks(sim::GoalieMode::kDiving, 12.0, *n, 2);
+    const double speedup = two["episodes_per_s"].get<double>() / one["episodes_per_s"].get<double>();
+    Print({{"episodes_per_s_1", one["episodes_per_s"]}, {"episodes_per_s_2", two["episodes_per_s"]},
+           {"speedup_2", speedup}, {"peak_rss_mb", PeakRssMb()}}, *json);
   });
 }
 
