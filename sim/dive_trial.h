@@ -19,7 +19,7 @@ struct DiveTrialOptions {
   double heading_rad = 0.0;        // facing +x
   double torso_z_m = 0.39;         // the trainer's move: torso upright at z 0.39
   double duration_s = 1.6;         // simulated after t = 0
-  int latency_cycles = 1;          // SimSpark: a command acts one cycle after it is computed
+  int latency_cycles = 1;          // 1: SimSpark, a command acts one cycle late; 0: at once
   double below_height_m = 0.25;    // the "torso down" threshold
   std::vector<double> reach_times_s = {0.2, 0.4, 0.6, 0.8, 1.0};
 };

@@ -2,16 +2,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "robot_models/input_error.h"
 
 namespace sim {
 namespace {
 
-// a decision needs a track this long: with 3-cycle vision and 1 cm noise, 5 observations over
-// 0.24 s give the lateral velocity to about 0.05 m/s
-constexpr std::size_t kMinObservations = 4;
-constexpr double kMinSpanS = 0.2;
+// the goalie commits once its prediction of where the ball meets its lateral line is this good
+// (1 sd): fast balls need only a short track, slow ones are watched longer
+constexpr double kMaxLateralSdM = 0.04;
 
 }  // namespace
 
@@ -74,7 +74,7 @@ bool FitLine(const std::vector<double>& u, const std::vector<double>& y, double*
 }  // namespace
 
 BallFit FitBallTrack(const std::vector<BallObservation>& obs, double t_s, const BallModel& model,
-                     double max_rms_m) {
+                     double max_residual_m) {
   BallFit fit;
   fit.t_s = t_s;
   if (obs.size() < 3 || obs.back().t_s - obs.front().t_s < 0.1 - 1e-9) return fit;
@@ -91,6 +91,9 @@ BallFit FitBallTrack(const std::vector<BallObservation>& obs, double t_s, const 
     // ballistic height: z + g tau²/2 is linear in tau
     z.push_back(o.p_W.z() + (fit.airborne ? 0.5 * g * tau.back() * tau.back() : 0.0));
   }
+  fit.n = obs.size();
+  for (double v : u) fit.u_mean += v / static_cast<double>(u.size());
+  for (double v : u) fit.u_ss += (v - fit.u_mean) * (v - fit.u_mean);
   double ax, bx, ay, by, az = 0, bz = 0;
   if (!FitLine(u, x, &ax, &bx) || !FitLine(u, y, &ay, &by)) return fit;
   if (fit.airborne) {
@@ -100,15 +103,22 @@ BallFit FitBallTrack(const std::vector<BallObservation>& obs, double t_s, const 
   }
   fit.p_W = Eigen::Vector3d(ax, ay, az);
   fit.v_W = Eigen::Vector3d(bx, by, bz);
-  double sq = 0;
+  double sq = 0, worst = 0;
   for (std::size_t i = 0; i < obs.size(); ++i) {
     const double zi = az + bz * tau[i] - (fit.airborne ? 0.5 * g * tau[i] * tau[i] : 0.0);
-    const Eigen::Vector3d model_p(ax + bx * u[i], ay + by * u[i], zi);
-    sq += (obs[i].p_W - model_p).squaredNorm();
+    const Eigen::Vector3d r = obs[i].p_W - Eigen::Vector3d(ax + bx * u[i], ay + by * u[i], zi);
+    sq += r.squaredNorm();
+    worst = std::max(worst, r.cwiseAbs().maxCoeff());
   }
-  fit.rms_m = std::sqrt(sq / static_cast<double>(obs.size()));
-  fit.ok = fit.rms_m <= max_rms_m;
+  fit.rms_m = std::sqrt(sq / static_cast<double>(3 * obs.size()));
+  fit.max_residual_m = worst;
+  fit.ok = worst <= max_residual_m;
   return fit;
+}
+
+double BallFit::PredictionSdFactor(double u) const {
+  if (n == 0 || !(u_ss > 0)) return std::numeric_limits<double>::infinity();
+  return std::sqrt(1.0 / static_cast<double>(n) + (u - u_mean) * (u - u_mean) / u_ss);
 }
 
 BallCrossing PredictCrossing(const BallFit& fit, const Eigen::Vector2d& point,
@@ -123,6 +133,7 @@ BallCrossing PredictCrossing(const BallFit& fit, const Eigen::Vector2d& point,
   const double s = gap / closing;  // distance in units of the current speed
   if (k * s >= 1.0) return c;      // it stops before the line
   c.reaches = true;
+  c.track_u = s;
   c.time_s = k > 0 ? -std::log(1.0 - k * s) / k : s;
   const Eigen::Vector2d xy = p + v * s;
   double z = fit.p_W.z();
@@ -180,14 +191,12 @@ void Goalie::Act(World& world) {
     link_->Drive(world, stance.At(cycle_));
   } else if (!settled_) {
     // holding the pre-stance: once settled the goalie is put to sleep, a statue holding its pose
+    // (its motors keep their last, near-zero velocities); a touch of the ball or a dive wakes it
     link_->Drive(world, stance.At(prestance_end - 1));
     if (cycle_ >= prestance_end + 10) {
       world.SetRobotEnabled(robot_, false);
       settled_ = true;
     }
-  } else if (world.RobotEnabled(robot_)) {
-    // woken by a touch: an awake goalie keeps controlling its pose
-    link_->Drive(world, stance.At(prestance_end - 1));
   }
   ++cycle_;
 }
@@ -215,16 +224,13 @@ bool Goalie::Perceive(World& world) {
 void Goalie::Decide(World& world) {
   const BallModel model = MakeBallModel(world.Ball(), world.Physics());
   const double now = cycle_ * world.Physics().step_s;
-  // a fit worse than the noise explains means a kick, bounce or touch inside the window: then the
-  // oldest observations are dropped until the rest agree, as long as enough remain
-  const double max_rms = 3.0 * spec_.perception_noise_m + 0.003;
+  // a residual the noise cannot explain (4 sd) means a kick, bounce or touch inside the window:
+  // then the oldest observations are dropped until the rest agree, as long as enough remain
+  const double max_residual = 4.0 * spec_.perception_noise_m + 0.002;
   BallFit fit;
-  for (std::size_t first = 0; first < observed_.size(); ++first) {
+  for (std::size_t first = 0; first + 3 <= observed_.size() && !fit.ok; ++first) {
     const std::vector<BallObservation> part(observed_.begin() + first, observed_.end());
-    if (part.size() < kMinObservations || part.back().t_s - part.front().t_s < kMinSpanS - 1e-9)
-      break;
-    fit = FitBallTrack(part, now, model, max_rms);
-    if (fit.ok) break;
+    fit = FitBallTrack(part, now, model, max_residual);
   }
   estimate_ = GoalieEstimate{};
   estimate_.fit = fit;
@@ -233,17 +239,22 @@ void Goalie::Decide(World& world) {
   const double line_x = world.Field().HalfLength();
   const Eigen::Vector2d forward(std::cos(heading_), std::sin(heading_));
   const Eigen::Vector2d left(-forward.y(), forward.x());
-  estimate_.goal_line = PredictCrossing(fit, Eigen::Vector2d(line_x, 0), Eigen::Vector2d(1, 0), model);
+  estimate_.goal_line =
+      PredictCrossing(fit, Eigen::Vector2d(line_x, 0), Eigen::Vector2d(1, 0), model);
   // the body lies along its own lateral line, so that is where the ball must be met
   estimate_.dive_line = PredictCrossing(fit, position_, -forward, model);
-  const BallCrossing& meet = estimate_.dive_line.reaches ? estimate_.dive_line : estimate_.goal_line;
+  const BallCrossing& meet =
+      estimate_.dive_line.reaches ? estimate_.dive_line : estimate_.goal_line;
   estimate_.lateral_m = (meet.p_W.head<2>() - position_).dot(left);
 
   const BallCrossing& goal = estimate_.goal_line;
-  if (fit.v_W.x() < spec_.min_approach_speed_m_s) return;
-  if (!goal.reaches || goal.time_s > spec_.max_time_to_line_s) return;
+  if (fit.v_W.x() < spec_.min_approach_speed_m_s || !goal.reaches) return;
+  // timed by where the ball meets the body: a slow ball takes long to creep from there to the line
+  if (meet.time_s > spec_.max_time_to_line_s) return;
   if (std::abs(goal.p_W.y()) > world.Field().goal_width_m / 2) return;
   if (goal.p_W.z() > spec_.max_crossing_height_m) return;
+  estimate_.lateral_sd_m = spec_.perception_noise_m * fit.PredictionSdFactor(meet.track_u);
+  if (estimate_.lateral_sd_m > kMaxLateralSdM) return;
   const double lateral = estimate_.lateral_m;
   if (std::abs(lateral) < spec_.near_band_m || std::abs(lateral) > spec_.far_band_m) return;
   dive_side_ = lateral > 0 ? 1 : -1;

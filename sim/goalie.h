@@ -37,7 +37,8 @@ struct GoalieSpec {
   double far_band_m = 1.0;           // farther than this: out of reach, do nothing
   double max_crossing_height_m = 0.8;
   double min_approach_speed_m_s = 0.5;  // slower balls are not dived at
-  double max_time_to_line_s = 1.5;      // dive only when the crossing is this close in time
+  double max_time_to_line_s = 1.5;      // dive only when the ball is this close in time to the
+                                        // goalie's lateral line (or the goal line once past it)
 };
 
 // the skills a goalie plays: the pre-stance (first frames of the dive skill, before its `start`
@@ -73,17 +74,24 @@ struct BallFit {
   double t_s = 0;         // the time p_W and v_W refer to
   Eigen::Vector3d p_W = Eigen::Vector3d::Zero();
   Eigen::Vector3d v_W = Eigen::Vector3d::Zero();
-  double rms_m = 0;       // residual of the fit
+  double rms_m = 0;           // residual per axis
+  double max_residual_m = 0;  // largest residual on any axis
+  // least-squares statistics of the horizontal fit x = p + v u(t), u = (1 - e^(-k (t - t_s))) / k
+  std::size_t n = 0;
+  double u_mean = 0, u_ss = 0;
+  // sd of a horizontal position predicted at track coordinate u, in units of the observation noise
+  double PredictionSdFactor(double u) const;
 };
 // least-squares fit of the track through the observations (oldest first), extrapolated to t_s.
-// Needs >= 3 observations spanning >= 0.1 s; ok = false when the residual exceeds max_rms_m (the
-// window holds a kick, a bounce or a touch).
+// Needs >= 3 observations spanning >= 0.1 s; ok = false when a residual exceeds max_residual_m
+// (the observations straddle a kick, a bounce or a touch).
 BallFit FitBallTrack(const std::vector<BallObservation>& observations, double t_s,
-                     const BallModel& model, double max_rms_m);
+                     const BallModel& model, double max_residual_m);
 
 struct BallCrossing {
   bool reaches = false;  // the ball gets to the line (moving toward it and not stopping short)
   double time_s = 0;     // from the fit's time
+  double track_u = 0;    // the fit's track coordinate u there (m per m/s of the fitted speed)
   Eigen::Vector3d p_W = Eigen::Vector3d::Zero();  // where; z never below the ball radius
 };
 // where the fitted ball crosses the vertical plane through `point` with horizontal normal `normal`,
@@ -97,6 +105,7 @@ struct GoalieEstimate {
   BallCrossing goal_line;   // crossing of x = +half_length
   BallCrossing dive_line;   // crossing of the goalie's own lateral line
   double lateral_m = 0;     // dive-line crossing in the goalie's frame, + = its left
+  double lateral_sd_m = 0;  // its uncertainty from the observation noise (1 sd)
 };
 
 class Goalie {

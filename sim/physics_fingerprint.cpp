@@ -77,6 +77,8 @@ std::string PhysicsFingerprint(const KickContext& ctx) {
                      g.max_crossing_height_m, g.min_approach_speed_m_s, g.max_time_to_line_s})
       f.Add("goalie.spec", v);
     f.Add("goalie.delay", g.perception_delay_cycles);
+    f.Add("goalie.vision_period", g.vision_period_cycles);
+    f.Add("goalie.fit_window", g.fit_window_s);
     AddSkill(f, "dive", setup.goalie_skills.dive_left->GetSkill());
   }
   return f.Hex();

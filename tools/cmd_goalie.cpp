@@ -14,7 +14,7 @@ namespace tools {
 namespace {
 
 struct GoalieOptions {
-  std::string dive = "left";
+  std::string dive;
   std::string csv;
   bool json = false;
 };
@@ -41,9 +41,10 @@ void Run(const GoalieOptions& o) {
   }
   if (!o.csv.empty()) learning::WriteFileAtomically(o.csv, sim::DiveCsv(r));
   if (o.json) {
-    nlohmann::json j;
-    j["torso_below_0_25_s"] = r.torso_below_s < 0 ? nlohmann::json(nullptr)
-                                                  : nlohmann::json(r.torso_below_s);
+    // the field order of the contract: the torso time, then the reaches
+    nlohmann::ordered_json j;
+    j["torso_below_0_25_s"] = r.torso_below_s < 0 ? nlohmann::ordered_json(nullptr)
+                                                  : nlohmann::ordered_json(r.torso_below_s);
     j["reach_m"] = r.reach_m;
     std::printf("%s\n", j.dump().c_str());
     return;
@@ -70,8 +71,9 @@ void Run(const GoalieOptions& o) {
 
 void AddGoalieCommand(CLI::App& app) {
   auto o = std::make_shared<GoalieOptions>();
-  auto* cmd = app.add_subcommand("goalie", "run the goalie dive alone and compare it with the real server");
-  cmd->add_option("--dive", o->dive, "left | right (default left)");
+  auto* cmd =
+      app.add_subcommand("goalie", "run the goalie dive alone and compare it with the real server");
+  cmd->add_option("--dive", o->dive, "left (the goalie's +y) | right")->required();
   cmd->add_option("--csv", o->csv, "write one row per cycle: t_s, torso x y z, reach");
   cmd->add_flag("--json", o->json, "print one JSON object");
   cmd->callback([o] { Run(*o); });

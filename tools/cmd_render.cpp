@@ -1,5 +1,6 @@
 // kicklab render kick|policy|phase1: PNG pictures of one kick, a learned policy and a phase-1 trace.
 #include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -173,7 +174,8 @@ void RunKick(const KickRenderOptions& o) {
                             {"touched", out.touched},
                             {"fell", out.fell},
                             {"cycles", n},
-                            {"contact_cycle", ContactCycle(out)}};
+                            {"contact_cycle", ContactCycle(out)},
+                            {"time_to_contact_s", out.time_to_contact_s}};
   std::printf("%s\n", j.dump().c_str());
 }
 
@@ -315,8 +317,9 @@ void RunPhase1(const Phase1RenderOptions& o) {
     if (!best_marked && r.radius == last.best_radius && r.offset == last.best_offset) p.is_best = best_marked = true;
     points.push_back(p);
   }
-  const std::string title = "PHASE 1: FITNESS OVER KICK STAND, BEST R " + Fixed(last.best_radius, 3) + " M, O " +
-                            Fixed(last.best_offset, 3) + " M, FITNESS " + Fixed(last.best_fitness, 1);
+  // short enough for 640 pixels at the charts' text scale
+  const std::string title = "PHASE 1: BEST R " + Fixed(last.best_radius, 3) + " M  O " + Fixed(last.best_offset, 3) +
+                            " M  FITNESS " + Fixed(last.best_fitness, 1);
   const render::Image image = render::RenderPhase1Map(points, b, o.width, o.height, title);
   render::WritePng(o.out, image);
   const nlohmann::json j = {{"out", o.out},
