@@ -42,4 +42,14 @@ void AgentLink::DriveTargets(World& world, const std::vector<double>& targets_ra
   Send(world, controller_.Command(world.JointAngles(robot_), targets_rad, scales));
 }
 
+AgentLinkState AgentLink::State() const {
+  return AgentLinkState{controller_.Targets(), controller_.PreviousErrors(), pending_, has_pending_};
+}
+
+void AgentLink::SetState(const AgentLinkState& s) {
+  controller_.SetState(s.targets_rad, s.err_prev_deg);
+  pending_ = s.pending;
+  has_pending_ = s.has_pending;
+}
+
 }  // namespace sim

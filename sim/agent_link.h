@@ -11,6 +11,12 @@
 
 namespace sim {
 
+// what an AgentLink carries from one cycle to the next
+struct AgentLinkState {
+  std::vector<double> targets_rad, err_prev_deg, pending;
+  bool has_pending = false;
+};
+
 class AgentLink {
  public:
   AgentLink(const robot_models::RobotModel& model, int robot, int latency_cycles = 1);
@@ -22,6 +28,8 @@ class AgentLink {
   void DriveTargets(World& world, const std::vector<double>& targets_rad,
                     const std::vector<double>& scales);
   int Robot() const { return robot_; }
+  AgentLinkState State() const;
+  void SetState(const AgentLinkState& state);
 
  private:
   void Send(World& world, const std::vector<double>& velocities);

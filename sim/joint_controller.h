@@ -32,6 +32,11 @@ class JointController {
 
   const std::vector<double>& Targets() const { return targets_rad_; }          // rad, clamped
   const std::vector<double>& PreviousErrors() const { return err_prev_deg_; }  // deg
+  // restores what Targets() and PreviousErrors() returned (a cached wind-up resumes with it)
+  void SetState(const std::vector<double>& targets_rad, const std::vector<double>& err_prev_deg) {
+    targets_rad_ = targets_rad;
+    err_prev_deg_ = err_prev_deg;
+  }
 
  private:
   std::vector<double> lower_rad_, upper_rad_, max_speed_rad_s_;

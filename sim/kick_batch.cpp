@@ -16,6 +16,10 @@ KickContext::KickContext(const KickContextOptions& options) : options_(options) 
   setup_.latency_cycles = options.latency_cycles;
   if (options.goalie != GoalieMode::kNone) setup_.goalie_skills = LoadGoalieSkills(world_->Model());
   initial_ = world_->Save();
+  if (options.wind_up_cache) {
+    setup_.wind_up = BuildWindUpCache(*world_, setup_);
+    world_->Restore(initial_);
+  }
 }
 
 KickOutcome KickContext::Run(const KickScenario& scenario) {
@@ -52,6 +56,7 @@ std::string EncodeOutcome(const KickOutcome& o) {
   Put(&s, o.time_to_contact_s);
   Put(&s, o.max_ball_height_m);
   Put(&s, o.cycles);
+  Put(&s, o.wind_up_resume_cycle);
   Put(&s, o.stand.p_W.x());
   Put(&s, o.stand.p_W.y());
   Put(&s, o.stand.heading_rad);
@@ -73,6 +78,7 @@ KickOutcome DecodeOutcome(const std::string& s) {
   o.time_to_contact_s = Get<double>(s, &at);
   o.max_ball_height_m = Get<double>(s, &at);
   o.cycles = Get<std::int64_t>(s, &at);
+  o.wind_up_resume_cycle = Get<int>(s, &at);
   o.stand.p_W.x() = Get<double>(s, &at);
   o.stand.p_W.y() = Get<double>(s, &at);
   o.stand.heading_rad = Get<double>(s, &at);

@@ -16,6 +16,7 @@ struct KickContextOptions {
   PhysicsSpec physics;
   BallSpec ball;
   int latency_cycles = 1;
+  bool wind_up_cache = false;  // replay the striker's wind-up from a cache (kick_episode.h)
 };
 
 class KickContext {

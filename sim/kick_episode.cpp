@@ -20,6 +20,86 @@ const char* KickTerminalName(KickTerminal t) {
   return "?";
 }
 
+namespace {
+// distance from a point to a collision shape's surface (0 inside); spheres and capsules exactly,
+// boxes exactly, cylinders as their bounding capsule
+double DistanceToShape(const robot_models::CollisionShape& shape, const Eigen::Isometry3d& X_WS,
+                       const Eigen::Vector3d& p_W) {
+  const Eigen::Vector3d p = X_WS.inverse() * p_W;
+  switch (shape.kind) {
+    case robot_models::ShapeKind::kBox: {
+      const Eigen::Vector3d h = shape.size / 2;
+      return (p.cwiseAbs() - h).cwiseMax(0.0).norm();
+    }
+    case robot_models::ShapeKind::kSphere:
+      return std::max(0.0, p.norm() - shape.size.x());
+    case robot_models::ShapeKind::kCapsule:
+    case robot_models::ShapeKind::kCylinder: {
+      const double half = shape.size.y() / 2;
+      const Eigen::Vector3d axis_point(0, 0, std::clamp(p.z(), -half, half));
+      return std::max(0.0, (p - axis_point).norm() - shape.size.x());
+    }
+  }
+  return 0.0;
+}
+}  // namespace
+
+int WindUpCache::ResumeCycle(const Eigen::Vector3d& p_CBall, const robot_models::RobotModel& model,
+                             double ball_radius_m) const {
+  for (std::size_t k = 0; k < states.size(); ++k) {
+    for (std::size_t b = 0; b < states[k].size(); ++b) {
+      Eigen::Isometry3d X_CB = Eigen::Isometry3d::Identity();
+      X_CB.linear() = states[k][b].q_WB.toRotationMatrix();
+      X_CB.translation() = states[k][b].p_W;
+      for (const auto& shape : model.bodies[b].collisions)
+        if (DistanceToShape(shape, X_CB * shape.X_BS, p_CBall) < ball_radius_m + clearance_m)
+          return std::max(0, static_cast<int>(k) - margin_cycles);
+    }
+  }
+  return std::max(0, static_cast<int>(states.size()) - margin_cycles);
+}
+
+std::shared_ptr<const WindUpCache> BuildWindUpCache(World& world, const KickSetup& setup,
+                                                    double torso_z_m) {
+  auto cache = std::make_shared<WindUpCache>();
+  world.PlaceBall({0, 6, world.Ball().radius_m});  // far from the striker
+  for (int r = 1; r < world.NumRobots(); ++r) {
+    world.PlaceRobot(r, 0, -30.0 - 2.0 * r, 0);
+    world.SetRobotEnabled(r, false);
+  }
+  world.PlaceRobot(0, 0, 0, 0, torso_z_m);
+  AgentLink link(world.Model(), 0, setup.latency_cycles);
+  const SkillPlayer& skill = *setup.skill;
+  for (int c = 0; c < skill.TotalCycles(); ++c) {
+    link.Drive(world, skill.At(c));
+    if (world.Step() != StepStatus::kOk) break;
+    cache->states.push_back(world.RobotBodyStates(0));
+    std::vector<double> motors(world.Model().joints.size());
+    for (std::size_t j = 0; j < motors.size(); ++j)
+      motors[j] = world.JointVelocityCommand(0, static_cast<int>(j));
+    cache->motor_velocity.push_back(motors);
+    cache->link.push_back(link.State());
+  }
+  return cache;
+}
+
+namespace {
+// the canonical striker state of a cache moved onto the placement X_WC (a turn about z and a shift)
+std::vector<BodyState> MoveOnto(const std::vector<BodyState>& states, const Eigen::Vector2d& p,
+                                double heading) {
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(heading, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Quaterniond q_R(R);
+  std::vector<BodyState> out = states;
+  for (BodyState& b : out) {
+    b.p_W = R * b.p_W + Eigen::Vector3d(p.x(), p.y(), 0);
+    b.q_WB = q_R * b.q_WB;
+    b.v_W = R * b.v_W;
+    b.w_W = R * b.w_W;
+  }
+  return out;
+}
+}  // namespace
+
 KickOutcome RunKickEpisode(World& world, const KickSetup& setup, const KickScenario& sc) {
   KickOutcome out;
   const SkillPlayer& skill = *setup.skill;
@@ -58,11 +138,28 @@ KickOutcome RunKickEpisode(World& world, const KickSetup& setup, const KickScena
   const int start_cycle = skill.StartCycle();
   const int max_cycles = start_cycle + static_cast<int>(std::lround(sc.max_time_s / dt));
   const int window = static_cast<int>(std::lround(sc.rest_window_s / dt));
+  // a cached wind-up: the striker sleeps where it was beamed until the cycle its motion resumes at
+  int resume = 0;
+  if (setup.wind_up && !sc.record) {
+    const Eigen::Matrix2d R_h = Eigen::Rotation2Dd(out.stand.heading_rad).toRotationMatrix();
+    const Eigen::Vector2d b = R_h.transpose() * (sc.ball - out.stand.p_W);
+    resume = setup.wind_up->ResumeCycle(Eigen::Vector3d(b.x(), b.y(), world.Ball().radius_m),
+                                        world.Model(), world.Ball().radius_m);
+    if (resume > 0) world.SetRobotEnabled(0, false);
+    out.wind_up_resume_cycle = resume;
+  }
   std::vector<Eigen::Vector3d> recent;  // ball positions, for the rest test
   out.terminal = KickTerminal::kTimeLimit;
 
   for (int c = 0; c < max_cycles; ++c) {
-    if (world.RobotEnabled(0) || c < skill.TotalCycles()) striker.Drive(world, skill.At(c));
+    if (resume > 0 && c == resume) {
+      const WindUpCache& w = *setup.wind_up;
+      world.SetRobotBodyStates(0, MoveOnto(w.states[c - 1], out.stand.p_W, out.stand.heading_rad),
+                               w.motor_velocity[c - 1]);
+      striker.SetState(w.link[c - 1]);
+    }
+    if (c >= resume && (world.RobotEnabled(0) || c < skill.TotalCycles()))
+      striker.Drive(world, skill.At(c));
     if (goalie) goalie->Act(world);
     if (world.Step() != StepStatus::kOk) {
       out.terminal = KickTerminal::kInvalid;

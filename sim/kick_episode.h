@@ -8,6 +8,7 @@
 #include <memory>
 #include <vector>
 
+#include "sim/agent_link.h"
 #include "sim/goalie.h"
 #include "sim/skill.h"
 #include "sim/stand_placement.h"
@@ -50,6 +51,7 @@ struct KickOutcome {
   double time_to_contact_s = -1;  // first striker-ball contact after the first kick frame
   double max_ball_height_m = 0;
   std::int64_t cycles = 0;
+  int wind_up_resume_cycle = 0;  // > 0: cycles before it were replayed from the wind-up cache
   StandPose stand;              // where the striker was placed (with the error)
   // with KickScenario::record
   std::vector<Eigen::Vector3d> ball_path;   // per cycle
@@ -57,14 +59,35 @@ struct KickOutcome {
   std::vector<std::vector<Eigen::Isometry3d>> striker_poses, goalie_poses;  // per cycle
 };
 
+// The striker's wind-up, simulated once in a canonical frame (torso at the origin facing +x, no
+// ball near) and moved rigidly onto each placement for the cycles in which no striker body comes
+// within `clearance` of that episode's ball. The robot on a flat floor does not care where it stands,
+// so this is the same motion up to rounding; outcomes match the full simulation in statistics, not
+// bit for bit (tests/sim/wind_up_test.cpp). Never used when recording.
+struct WindUpCache {
+  std::vector<std::vector<BodyState>> states;       // striker bodies after cycle k
+  std::vector<std::vector<double>> motor_velocity;  // after cycle k
+  std::vector<AgentLinkState> link;                 // after cycle k
+  double clearance_m = 0.03;  // m between any striker collision shape and the ball's surface
+  int margin_cycles = 5;       // resume this many cycles before the first cycle that comes closer
+  // the cycle to resume simulating at (0 = simulate everything) for a ball at this canonical point
+  int ResumeCycle(const Eigen::Vector3d& p_CBall, const robot_models::RobotModel& model,
+                  double ball_radius_m) const;
+};
+
 // the static parts of an episode, built once
 struct KickSetup {
+  std::shared_ptr<const WindUpCache> wind_up;  // optional
   std::shared_ptr<const SkillPlayer> skill;
   GoalieMode goalie_mode = GoalieMode::kNone;
   GoalieSpec goalie_spec;
   GoalieSkills goalie_skills;  // needed unless goalie_mode is kNone
   int latency_cycles = 1;
 };
+
+// simulates setup.skill once on robot 0 at the canonical pose (the world is left dirty: restore it)
+std::shared_ptr<const WindUpCache> BuildWindUpCache(World& world, const KickSetup& setup,
+                                                    double torso_z_m = 0.39);
 
 // the world must hold 1 robot (no goalie) or 2 (robot 1 is the goalie)
 KickOutcome RunKickEpisode(World& world, const KickSetup& setup, const KickScenario& scenario);

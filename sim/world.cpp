@@ -397,6 +397,44 @@ void World::SetRobotEnabled(int r, bool enabled) {
   ode_->robot_enabled[r] = enabled ? 1 : 0;
 }
 
+std::vector<BodyState> World::RobotBodyStates(int r) const {
+  std::vector<BodyState> out;
+  for (dBodyID id : ode_->bodies[r]) {
+    BodyState b;
+    b.p_W = ToEigen(dBodyGetPosition(id));
+    const dReal* q = dBodyGetQuaternion(id);
+    b.q_WB = Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
+    b.v_W = ToEigen(dBodyGetLinearVel(id));
+    b.w_W = ToEigen(dBodyGetAngularVel(id));
+    b.enabled = dBodyIsEnabled(id) != 0;
+    out.push_back(b);
+  }
+  return out;
+}
+
+void World::SetRobotBodyStates(int r, const std::vector<BodyState>& states,
+                               const std::vector<double>& motor_velocity) {
+  for (std::size_t k = 0; k < ode_->bodies[r].size(); ++k) {
+    dBodyID id = ode_->bodies[r][k];
+    const BodyState& b = states.at(k);
+    dBodySetPosition(id, b.p_W.x(), b.p_W.y(), b.p_W.z());
+    const dQuaternion q = {b.q_WB.w(), b.q_WB.x(), b.q_WB.y(), b.q_WB.z()};
+    dBodySetQuaternion(id, q);
+    dBodySetLinearVel(id, b.v_W.x(), b.v_W.y(), b.v_W.z());
+    dBodySetAngularVel(id, b.w_W.x(), b.w_W.y(), b.w_W.z());
+    dBodySetForce(id, 0, 0, 0);
+    dBodySetTorque(id, 0, 0, 0);
+    dBodyEnable(id);
+    if (!b.enabled) dBodyDisable(id);
+  }
+  for (std::size_t j = 0; j < ode_->joints[r].size(); ++j) {
+    ode_->motor_vel[r][j] = motor_velocity.at(j);
+    dJointSetHingeParam(ode_->joints[r][j], dParamVel, motor_velocity[j]);
+  }
+  ode_->robot_enabled[r] = 1;
+  ode_->torso_prev_v[r] = ToEigen(dBodyGetLinearVel(ode_->bodies[r][0]));
+}
+
 bool World::RobotEnabled(int r) const { return ode_->robot_enabled[r] != 0; }
 
 StepStatus World::Step() {

@@ -81,6 +81,10 @@ class World {
   ContactForce FootForce(int robot, int body) const;  // contacts of that body in the last step
   // disable (or re-enable) every body of a robot: a disabled robot still blocks the ball
   void SetRobotEnabled(int robot, bool enabled);
+  // one robot's body states and motor targets, for moving a cached motion (no stop rule applied)
+  std::vector<BodyState> RobotBodyStates(int robot) const;
+  void SetRobotBodyStates(int robot, const std::vector<BodyState>& states,
+                          const std::vector<double>& motor_velocity);
   bool RobotEnabled(int robot) const;
 
   StepStatus Step();

@@ -63,15 +63,19 @@ std::vector<sim::KickScenario> BenchScenarios(int n, double ball_x) {
 }
 
 // kick episodes through RunKicks: episodes per wall second and simulated seconds per wall second
-nlohmann::json BenchKicks(sim::GoalieMode goalie, double ball_x, int n, int jobs) {
+nlohmann::json BenchKicks(sim::GoalieMode goalie, double ball_x, int n, int jobs, bool cached) {
   sim::KickContextOptions opts;
   opts.goalie = goalie;
+  opts.wind_up_cache = cached;
   sim::KickContext ctx(opts);
   const auto t0 = std::chrono::steady_clock::now();
   const auto outcomes = sim::RunKicks(ctx, BenchScenarios(n, ball_x), jobs);
   const double wall = Seconds(t0, std::chrono::steady_clock::now());
-  double sim_s = 0;
-  for (const auto& o : outcomes) sim_s += o.cycles * ctx.GetWorld().Physics().step_s;
+  double sim_s = 0, replayed = 0;
+  for (const auto& o : outcomes) {
+    sim_s += o.cycles * ctx.GetWorld().Physics().step_s;
+    replayed += o.wind_up_resume_cycle;
+  }
   const int cores = jobs == 0 ? learning::OnlineCores() : jobs;
   return {{"episodes", n},
           {"episodes_per_s", n / wall},
@@ -79,6 +83,8 @@ nlohmann::json BenchKicks(sim::GoalieMode goalie, double ball_x, int n, int jobs
           {"sim_s_per_wall_s_per_core", sim_s / wall / cores},
           {"mean_episode_sim_s", sim_s / n},
           {"workers", cores},
+          {"wind_up_cache", cached},
+          {"striker_cycles_replayed_per_episode", replayed / n},
           {"peak_rss_mb", PeakRssMb()}};
 }
 
@@ -117,17 +123,17 @@ void AddBenchCommand(CLI::App& app) {
   auto* k = cmd->add_subcommand("kick", "kick episodes/s: the ut kick at the paper's stand, no goalie, one process");
   k->add_flag("--json", *json, "print one JSON object");
   k->add_option("--episodes", *n, "episodes (default 20)")->check(CLI::Range(1, 100000));
-  k->callback([json, n] { Print(BenchKicks(sim::GoalieMode::kNone, 0.0, *n, 1), *json); });
-  auto* e = cmd->add_subcommand("episode", "a full phase-2 kick episode: ball at (12, 0), diving goalie, one process");
+  k->callback([json, n] { Print(BenchKicks(sim::GoalieMode::kNone, 0.0, *n, 1, false), *json); });
+  auto* e = cmd->add_subcommand("episode", "a full phase-2 kick episode as phase 2 runs it: ball at (12, 0), diving goalie, cached wind-up, one process");
   e->add_flag("--json", *json, "print one JSON object");
   e->add_option("--episodes", *n, "episodes (default 20)")->check(CLI::Range(1, 100000));
-  e->callback([json, n] { Print(BenchKicks(sim::GoalieMode::kDiving, 12.0, *n, 1), *json); });
+  e->callback([json, n] { Print(BenchKicks(sim::GoalieMode::kDiving, 12.0, *n, 1, true), *json); });
   auto* sc = cmd->add_subcommand("scaling", "speedup of the phase-2 episode at 1 and 2 worker processes");
   sc->add_flag("--json", *json, "print one JSON object");
   sc->add_option("--episodes", *n, "episodes per measurement (default 20)")->check(CLI::Range(2, 100000));
   sc->callback([json, n] {
-    const nlohmann::json one = BenchKicks(sim::GoalieMode::kDiving, 12.0, *n, 1);
-    const nlohmann::json two = BenchKicks(sim::GoalieMode::kDiving, 12.0, *n, 2);
+    const nlohmann::json one = BenchKicks(sim::GoalieMode::kDiving, 12.0, *n, 1, true);
+    const nlohmann::json two = BenchKicks(sim::GoalieMode::kDiving, 12.0, *n, 2, true);
     const double speedup = two["episodes_per_s"].get<double>() / one["episodes_per_s"].get<double>();
     Print({{"episodes_per_s_1", one["episodes_per_s"]}, {"episodes_per_s_2", two["episodes_per_s"]},
            {"speedup_2", speedup}, {"peak_rss_mb", PeakRssMb()}}, *json);

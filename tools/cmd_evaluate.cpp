@@ -29,6 +29,7 @@ struct EvaluateOptions {
   std::uint64_t seed = 1;
   int jobs = 0;
   std::string out = "report.json";
+  bool exact = false;
   bool quiet = false;
 };
 
@@ -86,6 +87,7 @@ void Run(const EvaluateOptions& o) {
   const Policy policy = ReadPolicy(o.policy);
   sim::KickContextOptions ctx_opts;
   ctx_opts.skill = policy.stand.skill;
+  ctx_opts.wind_up_cache = !o.exact;
   ctx_opts.goalie = sim::ParseGoalieMode(o.goalie.empty() ? policy.goalie : o.goalie);
   sim::KickContext ctx(ctx_opts);
   const learning::FieldGrid grid;
@@ -216,6 +218,7 @@ void AddEvaluateCommand(CLI::App& app) {
   cmd->add_option("--seed", o->seed, "seed (default 1)");
   cmd->add_option("--jobs", o->jobs, "worker processes (default: all cores)")->check(CLI::Range(0, 1024));
   cmd->add_option("--out", o->out, "report table (default report.json; report.md beside it)");
+  cmd->add_flag("--exact-wind-up", o->exact, "simulate every kick's wind-up instead of replaying the cached one");
   cmd->add_flag("--quiet", o->quiet, "no progress lines");
   cmd->callback([o] { Run(*o); });
 }

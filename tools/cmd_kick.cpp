@@ -20,6 +20,7 @@ struct KickOptions {
   int jobs = 0;
   bool json = false;
   bool no_noise = false;
+  bool cached = false;
   std::string goalie = "none";
 };
 
@@ -27,6 +28,7 @@ void Run(const KickOptions& o) {
   sim::KickContextOptions ctx_opts;
   ctx_opts.skill = o.skill;
   ctx_opts.goalie = sim::ParseGoalieMode(o.goalie);
+  ctx_opts.wind_up_cache = o.cached;
   sim::KickContext ctx(ctx_opts);
   const auto ball = ParseNumberList("--ball", o.ball, 2);
   std::vector<sim::KickScenario> scenarios;
@@ -74,6 +76,7 @@ void AddKickCommand(CLI::App& app) {
   cmd->add_option("--jobs", o->jobs, "worker processes (default: all cores)")->check(CLI::Range(0, 1024));
   cmd->add_option("--goalie", o->goalie, "none | standing | diving (default none)");
   cmd->add_flag("--no-noise", o->no_noise, "place exactly, without the kick-start tolerance");
+  cmd->add_flag("--cached-wind-up", o->cached, "replay the striker's wind-up from a cache (as phase2 does)");
   cmd->add_flag("--json", o->json, "print one JSON object");
   cmd->callback([o] { Run(*o); });
 }

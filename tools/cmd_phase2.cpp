@@ -31,6 +31,7 @@ struct Phase2Options {
   std::int64_t checkpoint_every = 0;
   bool resume = false;
   int eval_kicks = 20;
+  bool exact = false;
   bool quiet = false;
 };
 
@@ -46,6 +47,7 @@ void Run(const Phase2Options& o) {
   const Stand stand = ReadStand(o.stand);
   sim::KickContextOptions ctx_opts;
   ctx_opts.skill = stand.skill;
+  ctx_opts.wind_up_cache = !o.exact;
   ctx_opts.goalie = sim::ParseGoalieMode(o.goalie);
   sim::KickContext ctx(ctx_opts);
   const learning::FieldGrid grid;
@@ -142,6 +144,7 @@ void AddPhase2Command(CLI::App& app) {
   cmd->add_option("--checkpoint-every", o->checkpoint_every, "write OUT.checkpoint.json every N episodes")->check(CLI::Range(std::int64_t{0}, std::int64_t{1} << 40));
   cmd->add_flag("--resume", o->resume, "continue from OUT.checkpoint.json");
   cmd->add_option("--eval-kicks", o->eval_kicks, "greedy check kicks per start block, stored for regress (default 20)")->check(CLI::Range(1, 100000));
+  cmd->add_flag("--exact-wind-up", o->exact, "simulate every kick's wind-up instead of replaying the cached one");
   cmd->add_flag("--quiet", o->quiet, "no progress lines");
   cmd->callback([o] { Run(*o); });
 }

@@ -19,7 +19,8 @@ learning::TableHeader MakeHeader(learning::TableKind kind, std::uint64_t seed,
 nlohmann::json ContextConfig(const sim::KickContextOptions& o) {
   return {{"skill", o.skill},
           {"goalie", sim::GoalieModeName(o.goalie)},
-          {"latency_cycles", o.latency_cycles}};
+          {"latency_cycles", o.latency_cycles},
+          {"wind_up_cache", o.wind_up_cache}};
 }
 
 sim::KickContextOptions ContextFromConfig(const learning::StrictObject& config) {
@@ -28,6 +29,7 @@ sim::KickContextOptions ContextFromConfig(const learning::StrictObject& config) 
   o.skill = c.String("skill");
   o.goalie = sim::ParseGoalieMode(c.String("goalie"));
   o.latency_cycles = static_cast<int>(c.Integer("latency_cycles", 0, 10));
+  o.wind_up_cache = c.Has("wind_up_cache") && c.Bool("wind_up_cache");
   return o;
 }
 
