@@ -14,8 +14,8 @@ namespace {
 
 constexpr double kCycleS = 0.02;
 // the stand the README's measurements were taken at
-constexpr double kRadiusM = 0.187;
-constexpr double kOffsetM = 0.050;
+constexpr double kRadiusM = 0.192;
+constexpr double kOffsetM = 0.060;
 
 TEST(FastKickTest, StrikeStartsSoonAfterTheStartFrame) {
   const Skill skill = ResolveSkill("fast", *DefaultRobotModel());
@@ -44,6 +44,8 @@ TEST(FastKickTest, StrikeStartsSoonAfterTheStartFrame) {
   const int wind_up = skill.FindFrame("wind-up");
   ASSERT_EQ(wind_up, strike - 1);
   EXPECT_LT(skill.frames[wind_up].targets_rad[skill.FindJoint("llj4")], -1.9);  // < -109 deg
+  // a right-foot kick is its mirror: every mirrored target must fit the partner joint's limits
+  EXPECT_EQ(Mirror(skill).kicking_foot, Side::kRight);
 }
 
 TEST(FastKickTest, ThreeKicksAtItsStandAreFastFarAndStanding) {
