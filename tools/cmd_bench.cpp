@@ -8,7 +8,9 @@
 #include "learning/rng.h"
 #include "learning/work_pool.h"
 #include "sim/kick_batch.h"
+#include "render/renderer.h"
 #include "sim/scenarios.h"
+#include "tools/render_scenes.h"
 #include "tools/commands.h"
 
 namespace tools {
@@ -128,6 +130,26 @@ void AddBenchCommand(CLI::App& app) {
   e->add_flag("--json", *json, "print one JSON object");
   e->add_option("--episodes", *n, "episodes (default 20)")->check(CLI::Range(1, 100000));
   e->callback([json, n] { Print(BenchKicks(sim::GoalieMode::kDiving, 12.0, *n, 1, true), *json); });
+  auto frames = std::make_shared<int>(200);
+  auto* rd = cmd->add_subcommand("render", "frames/s at 640x480 for the kick scene (field, striker, goalie, ball, trajectory)");
+  rd->add_flag("--json", *json, "print one JSON object");
+  rd->add_option("--frames", *frames, "frames to render (default 200)")->check(CLI::Range(1, 100000));
+  rd->callback([json, frames] {
+    sim::KickContextOptions opts;
+    opts.goalie = sim::GoalieMode::kDiving;
+    sim::KickContext ctx(opts);
+    sim::KickScenario s;
+    s.ball = {12.0, 0.0};
+    s.record = true;
+    const sim::KickOutcome o = ctx.Run(s);
+    const render::Scene scene = KickScene(o, ctx.GetWorld().Model(), ctx.GetWorld().Field());
+    const render::Camera cam = KickCamera("side", o, 0.0, ctx.GetWorld().Field(), 640, 480);
+    render::Renderer renderer;
+    renderer.Render(scene, cam, 640, 480);  // context creation and first-frame setup not timed
+    const double fps = render::BenchRenderFps(scene, cam, 640, 480, *frames);
+    Print({{"width", 640}, {"height", 480}, {"frames", *frames}, {"frames_per_s", fps},
+           {"peak_rss_mb", PeakRssMb()}}, *json);
+  });
   auto* sc = cmd->add_subcommand("scaling", "speedup of the phase-2 episode at 1 and 2 worker processes");
   sc->add_flag("--json", *json, "print one JSON object");
   sc->add_option("--episodes", *n, "episodes per measurement (default 20)")->check(CLI::Range(2, 100000));
