@@ -53,6 +53,34 @@ void FnvDouble(std::uint64_t* h, double v) {
   }
 }
 
+// one body's state, read and written exactly (the quaternion's bits survive ODE's renormalisation)
+BodyState ReadBody(dBodyID id) {
+  BodyState b;
+  b.p_W = ToEigen(dBodyGetPosition(id));
+  const dReal* q = dBodyGetQuaternion(id);
+  b.q_WB = Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
+  b.v_W = ToEigen(dBodyGetLinearVel(id));
+  b.w_W = ToEigen(dBodyGetAngularVel(id));
+  b.enabled = dBodyIsEnabled(id) != 0;
+  return b;
+}
+
+void WriteBody(dBodyID id, const BodyState& b) {
+  dBodySetPosition(id, b.p_W.x(), b.p_W.y(), b.p_W.z());
+  const dQuaternion q = {b.q_WB.w(), b.q_WB.x(), b.q_WB.y(), b.q_WB.z()};
+  dBodySetQuaternion(id, q);
+  dReal* q_body = const_cast<dReal*>(dBodyGetQuaternion(id));
+  for (int i = 0; i < 4; ++i) q_body[i] = q[i];
+  dQtoR(q_body, const_cast<dReal*>(dBodyGetRotation(id)));
+  dBodySetLinearVel(id, b.v_W.x(), b.v_W.y(), b.v_W.z());
+  dBodySetAngularVel(id, b.w_W.x(), b.w_W.y(), b.w_W.z());
+  dBodySetForce(id, 0, 0, 0);
+  dBodySetTorque(id, 0, 0, 0);
+  // enabling resets ODE's idle counters, so a written body always starts them afresh
+  dBodyEnable(id);
+  if (!b.enabled) dBodyDisable(id);
+}
+
 }  // namespace
 
 struct World::Ode {
@@ -399,34 +427,13 @@ void World::SetRobotEnabled(int r, bool enabled) {
 
 std::vector<BodyState> World::RobotBodyStates(int r) const {
   std::vector<BodyState> out;
-  for (dBodyID id : ode_->bodies[r]) {
-    BodyState b;
-    b.p_W = ToEigen(dBodyGetPosition(id));
-    const dReal* q = dBodyGetQuaternion(id);
-    b.q_WB = Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
-    b.v_W = ToEigen(dBodyGetLinearVel(id));
-    b.w_W = ToEigen(dBodyGetAngularVel(id));
-    b.enabled = dBodyIsEnabled(id) != 0;
-    out.push_back(b);
-  }
+  for (dBodyID id : ode_->bodies[r]) out.push_back(ReadBody(id));
   return out;
 }
 
 void World::SetRobotBodyStates(int r, const std::vector<BodyState>& states,
                                const std::vector<double>& motor_velocity) {
-  for (std::size_t k = 0; k < ode_->bodies[r].size(); ++k) {
-    dBodyID id = ode_->bodies[r][k];
-    const BodyState& b = states.at(k);
-    dBodySetPosition(id, b.p_W.x(), b.p_W.y(), b.p_W.z());
-    const dQuaternion q = {b.q_WB.w(), b.q_WB.x(), b.q_WB.y(), b.q_WB.z()};
-    dBodySetQuaternion(id, q);
-    dBodySetLinearVel(id, b.v_W.x(), b.v_W.y(), b.v_W.z());
-    dBodySetAngularVel(id, b.w_W.x(), b.w_W.y(), b.w_W.z());
-    dBodySetForce(id, 0, 0, 0);
-    dBodySetTorque(id, 0, 0, 0);
-    dBodyEnable(id);
-    if (!b.enabled) dBodyDisable(id);
-  }
+  for (std::size_t k = 0; k < ode_->bodies[r].size(); ++k) WriteBody(ode_->bodies[r][k], states.at(k));
   for (std::size_t j = 0; j < ode_->joints[r].size(); ++j) {
     ode_->motor_vel[r][j] = motor_velocity.at(j);
     dJointSetHingeParam(ode_->joints[r][j], dParamVel, motor_velocity[j]);
@@ -486,16 +493,7 @@ int World::LastContactCount() const { return ode_->contact_count; }
 
 WorldSnapshot World::Save() const {
   WorldSnapshot s;
-  auto save = [&](dBodyID id) {
-    BodyState b;
-    b.p_W = ToEigen(dBodyGetPosition(id));
-    const dReal* q = dBodyGetQuaternion(id);
-    b.q_WB = Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
-    b.v_W = ToEigen(dBodyGetLinearVel(id));
-    b.w_W = ToEigen(dBodyGetAngularVel(id));
-    b.enabled = dBodyIsEnabled(id) != 0;
-    s.bodies.push_back(b);
-  };
+  auto save = [&](dBodyID id) { s.bodies.push_back(ReadBody(id)); };
   save(ode_->ball);
   for (int r = 0; r < num_robots_; ++r) {
     for (dBodyID id : ode_->bodies[r]) save(id);
@@ -510,23 +508,7 @@ WorldSnapshot World::Save() const {
 
 void World::Restore(const WorldSnapshot& s) {
   std::size_t k = 0;
-  auto restore = [&](dBodyID id) {
-    const BodyState& b = s.bodies.at(k++);
-    dBodySetPosition(id, b.p_W.x(), b.p_W.y(), b.p_W.z());
-    const dQuaternion q = {b.q_WB.w(), b.q_WB.x(), b.q_WB.y(), b.q_WB.z()};
-    dBodySetQuaternion(id, q);
-    // dBodySetQuaternion renormalises, which can change the last bits: put the saved bits back
-    dReal* q_body = const_cast<dReal*>(dBodyGetQuaternion(id));
-    for (int i = 0; i < 4; ++i) q_body[i] = q[i];
-    dQtoR(q_body, const_cast<dReal*>(dBodyGetRotation(id)));
-    dBodySetLinearVel(id, b.v_W.x(), b.v_W.y(), b.v_W.z());
-    dBodySetAngularVel(id, b.w_W.x(), b.w_W.y(), b.w_W.z());
-    dBodySetForce(id, 0, 0, 0);
-    dBodySetTorque(id, 0, 0, 0);
-    // enabling resets ODE's idle counters, so a restored world always starts them afresh
-    dBodyEnable(id);
-    if (!b.enabled) dBodyDisable(id);
-  };
+  auto restore = [&](dBodyID id) { WriteBody(id, s.bodies.at(k++)); };
   restore(ode_->ball);
   std::size_t m = 0;
   for (int r = 0; r < num_robots_; ++r) {
