@@ -71,14 +71,12 @@ void RunChains(sim::KickContext& ctx, const Stand& stand, std::vector<Chain>& ch
   }
 }
 
-// the goalie's position as the hand-coded striker perceives it at kick time
-double GoalieY(sim::GoalieMode mode, double bx, double by) {
-  if (mode != sim::GoalieMode::kDiving) return 0.0;
-  const double dx = bx - 15.0;
-  const double norm = std::hypot(dx, by);
-  if (dx > -1e-6 || norm < 1e-9) return 0.0;
-  const double s = std::min(0.5 / (-dx / norm), 1.5);
-  return s * by / norm;
+// the goalie's y as the hand-coded striker perceives it at kick time: its positioning point
+double GoalieY(sim::KickContext& ctx, double bx, double by) {
+  if (ctx.Setup().goalie_mode != sim::GoalieMode::kDiving) return 0.0;
+  return sim::Goalie::PositionFor({bx, by}, ctx.GetWorld().Field().HalfLength(),
+                                  ctx.Setup().goalie_spec.distance_from_line_m, nullptr)
+      .y();
 }
 
 void Run(const EvaluateOptions& o) {
@@ -144,7 +142,7 @@ void Run(const EvaluateOptions& o) {
       return learning::AngleOfAction(b < 0 ? learning::kStraightAction : policy.table.GreedyAction(b));
     }, o.max_kicks, Seed(o.seed + 2, pi, 0, 0), o.jobs);
     RunChains(ctx, policy.stand, handcoded, [&](double x, double y) {
-      return learning::HandCodedKick(x, y, GoalieY(ctx_opts.goalie, x, y)).angle;
+      return learning::HandCodedKick(x, y, GoalieY(ctx, x, y)).angle;
     }, o.max_kicks, Seed(o.seed + 2, pi, 0, 0), o.jobs);
     auto rate = [](const std::vector<Chain>& cs) {
       int s = 0;
