@@ -66,7 +66,87 @@ std::string Fit(const std::string& text, int max_width, int s) {
   return t + "..";
 }
 
+std::vector<std::string> SplitWords(const std::string& text) {
+  std::vector<std::string> words;
+  std::string word;
+  for (char c : text) {
+    if (c != ' ') {
+      word += c;
+    } else if (!word.empty()) {
+      words.push_back(word);
+      word.clear();
+    }
+  }
+  if (!word.empty()) words.push_back(word);
+  return words;
+}
+
+// at most max_lines lines (>= 1): what does not fit goes, shortened, into the last one
+std::vector<std::string> CapLines(std::vector<std::string> lines, size_t max_lines, int max_width, int s) {
+  if (lines.size() <= max_lines) return lines;
+  std::string rest = lines[max_lines - 1];
+  for (size_t i = max_lines; i < lines.size(); ++i) rest += " " + lines[i];
+  lines.resize(max_lines);
+  lines.back() = Fit(rest, max_width, s);
+  return lines;
+}
+
+std::string JoinLines(const std::vector<std::string>& lines) {
+  std::string text;
+  for (size_t i = 0; i < lines.size(); ++i) text += (i ? "\n" : "") + lines[i];
+  return text;
+}
+
+constexpr size_t kMaxTitleLines = 2, kMaxLegendLines = 4;
+
 }  // namespace
+
+std::vector<std::string> WrapText(const std::vector<std::string>& items, int max_width, int scale) {
+  auto fits = [&](const std::string& t) { return TextWidth(t, scale) <= max_width; };
+  std::vector<std::string> lines;
+  std::string line;
+  auto flush = [&] {
+    if (!line.empty()) lines.push_back(line);
+    line.clear();
+  };
+  // appends piece to the current line after sep if it still fits, else starts a new line with it
+  auto place = [&](const std::string& piece, const std::string& sep) {
+    if (line.empty()) {
+      line = piece;
+    } else if (fits(line + sep + piece)) {
+      line += sep + piece;
+    } else {
+      flush();
+      line = piece;
+    }
+  };
+  for (const std::string& item : items) {
+    if (SplitWords(item).empty()) continue;
+    if (fits(item)) {
+      place(item, "  ");
+      continue;
+    }
+    // wider than a line: on lines of its own, broken at its spaces
+    flush();
+    for (const std::string& word : SplitWords(item)) place(fits(word) ? word : Fit(word, max_width, scale), " ");
+    flush();
+  }
+  flush();
+  return lines;
+}
+
+ChartLegend PolicyMapLegend(const std::string& value_label, int w, int h) {
+  const std::vector<std::string> items = {"ARROW: KICK ANGLE", "COLOUR: " + value_label, "GREY: UNLEARNED"};
+  const int max_width = w - 2 * 4 * TextScale(h);  // the chart's margins
+  ChartLegend legend;
+  for (int s = TextScale(h); s >= 1; --s) {
+    legend.scale = s;
+    legend.lines = WrapText(items, max_width, s);
+    if (legend.lines.size() <= 2) break;
+  }
+  legend.lines = CapLines(legend.lines, kMaxLegendLines, max_width, legend.scale);
+  return legend;
+}
 
 Vector4f ValueColour(double v) {
   // inferno at 0, 0.25, 0.5, 0.75, 1 (matplotlib's published colour table, rounded)
@@ -99,9 +179,15 @@ Image RenderPolicyMap(const std::vector<PolicyMapBlock>& blocks, const sim::Fiel
       throw InputError(what + ": value01 = " + std::to_string(b.value01) + " (expected within [0,1])");
   }
 
-  // layout: title on top, legend at the bottom, colour bar on the right, the map in between
+  // layout: title on top, legend at the bottom (each wrapped to the width), colour bar on the right,
+  // the map in between
   const int s = TextScale(h), pad = 4 * s, line_h = kGlyphHeight * s;
-  const int top = line_h + 2 * pad, bottom = line_h + 2 * pad;
+  const std::string title_text =
+      JoinLines(CapLines(WrapText({title}, w - 2 * pad, s), kMaxTitleLines, w - 2 * pad, s));
+  const ChartLegend legend = PolicyMapLegend(value_label, w, h);
+  const std::string legend_text = JoinLines(legend.lines);
+  const int legend_h = TextHeight(legend_text, legend.scale);
+  const int top = std::max(line_h, TextHeight(title_text, s)) + 2 * pad, bottom = legend_h + 2 * pad;
   const int bar_w = 10 * s, right = bar_w + 3 * s + TextWidth("1.00", s) + 3 * pad;
   const int map_x = pad, map_y = top, map_w = w - map_x - right, map_h = h - top - bottom;
 
@@ -144,10 +230,8 @@ Image RenderPolicyMap(const std::vector<PolicyMapBlock>& blocks, const sim::Fiel
 
   Image image(w, h, kChartBackground);
   Blit(image, map, map_x, map_y);
-  DrawText(image, pad, pad, Fit(title, w - 2 * pad, s), kText, s);
-  DrawText(image, pad, h - pad - line_h,
-           Fit("ARROW: KICK ANGLE  COLOUR: " + value_label + "  GREY: UNLEARNED", w - 2 * pad, s), kDimText,
-           s);
+  DrawText(image, pad, pad, title_text, kText, s);
+  DrawText(image, pad, h - pad - legend_h, legend_text, kDimText, legend.scale);
   const int bar_x = map_x + map_w + 2 * pad;
   DrawColourBar(image, bar_x, map_y + line_h, bar_x + bar_w, map_y + map_h - line_h, "1.0", "0.5", "0.0", s);
   return image;

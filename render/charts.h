@@ -28,6 +28,19 @@ struct PolicyMapBlock {
 Image RenderPolicyMap(const std::vector<PolicyMapBlock>& blocks, const sim::FieldSpec& field,
                       const std::string& title, const std::string& value_label, int w, int h);
 
+// `items` laid out in lines of at most max_width pixels at text scale `scale`: items joined by two
+// spaces while they fit, an item wider than a line broken at its spaces, and only a single word wider
+// than a line shortened with "..". No line is empty; no items give no lines.
+std::vector<std::string> WrapText(const std::vector<std::string>& items, int max_width, int scale);
+
+// the policy map's legend as RenderPolicyMap draws it at w×h: its lines (each fits the image width
+// less the margins) and their text scale (the chart's, or smaller when that would need over 2 lines)
+struct ChartLegend {
+  std::vector<std::string> lines;
+  int scale = 1;
+};
+ChartLegend PolicyMapLegend(const std::string& value_label, int w, int h);
+
 struct Phase1Point {
   double radius = 0, offset = 0;  // kick stand parameters, m
   double fitness = 0;

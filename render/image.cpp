@@ -1,14 +1,14 @@
 #include "render/image.h"
 
 #include <png.h>
-#include <unistd.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
-#include <cstdio>
 #include <cstring>
+#include <stdexcept>
+#include <string_view>
 
+#include "learning/atomic_file.h"
 #include "robot_models/input_error.h"
 
 namespace render {
@@ -84,23 +84,10 @@ std::vector<uint8_t> EncodePng(const Image& image) {
 void WritePng(const std::string& path, const Image& image) {
   if (path.empty()) throw robot_models::InputError("png: empty output path (expected a file name)");
   const std::vector<uint8_t> bytes = EncodePng(image);
-  // same folder as the target, so the rename cannot cross file systems
-  const std::string tmp = path + ".tmp-" + std::to_string(getpid());
-  std::FILE* f = std::fopen(tmp.c_str(), "wb");
-  if (!f)
-    throw robot_models::InputError("png: cannot write '" + path + "': " + std::strerror(errno));
-  const bool wrote = std::fwrite(bytes.data(), 1, bytes.size(), f) == bytes.size();
-  const int saved_errno = errno;
-  const bool closed = std::fclose(f) == 0;
-  if (!wrote || !closed) {
-    std::remove(tmp.c_str());
-    throw robot_models::InputError("png: cannot write '" + path + "': " + std::strerror(saved_errno));
-  }
-  if (std::rename(tmp.c_str(), path.c_str()) != 0) {
-    const int e = errno;
-    std::remove(tmp.c_str());
-    throw robot_models::InputError("png: cannot rename to '" + path + "': " + std::strerror(e));
-  }
+  // the table files' writer: temporary file in the target's folder, fsync, rename; and its gate, so
+  // under mpirun only the output rank writes (learning::SetFileWritesEnabled)
+  learning::WriteFileAtomically(
+      path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
 void BlendPixel(Image& image, int x, int y, const Eigen::Vector4f& rgba, float coverage) {

@@ -26,8 +26,10 @@ uint8_t ToByte(float c);
 // buffer disagree.
 std::vector<uint8_t> EncodePng(const Image& image);
 
-// Writes the PNG to a temporary file in the same folder and renames it over `path`, so a failure
-// leaves no partial file. Throws robot_models::InputError naming the path when it cannot be written.
+// Writes the PNG with learning::WriteFileAtomically (a temporary file in the same folder, fsynced and
+// renamed over `path`), so a failure leaves no partial file, and like every file kicklab writes it
+// does nothing while learning::FileWritesEnabled() is false (the non-output ranks under mpirun).
+// Throws robot_models::InputError naming the path when it cannot be written.
 void WritePng(const std::string& path, const Image& image);
 
 // software drawing; all coordinates in pixels with (0,0) the top-left corner of the top-left pixel,

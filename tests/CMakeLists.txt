@@ -22,3 +22,14 @@ foreach(area robot_models sim learning render tools)
     gtest_discover_tests(${area}_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600)
   endif()
 endforeach()
+
+# issue 7: one small MPI job (mpirun -np 2) must write the same policy table, byte for byte, as the
+# single-process --jobs 2 run; only when kicklab links MPI and an mpirun/mpiexec was found
+if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE AND TARGET kicklab)
+  add_test(NAME MpiTest.Phase2TableMatchesSingleProcess
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/mpi_phase2_test.sh $<TARGET_FILE:kicklab>
+                   ${MPIEXEC_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/data/golden/kick_stand.json)
+  # two ranks or two workers at a time: ctest -j counts it as two; 77: mpirun cannot start here
+  set_tests_properties(MpiTest.Phase2TableMatchesSingleProcess PROPERTIES
+                       TIMEOUT 300 PROCESSORS 2 SKIP_RETURN_CODE 77)
+endif()

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <vector>
 
+#include "render/font.h"
 #include "robot_models/input_error.h"
 
 namespace render {
@@ -95,6 +96,80 @@ TEST(ChartsTest, PolicyMapRejectsBadBlocks) {
   EXPECT_THROW(RenderPolicyMap({{0, 1, 0, 1, NAN, 0.5, true}}, f, "", "", 320, 240), robot_models::InputError);
   EXPECT_THROW(RenderPolicyMap({}, f, "", "", 100, 50), robot_models::InputError);
   EXPECT_NO_THROW(RenderPolicyMap({}, f, "empty", "", 160, 120));
+}
+
+std::vector<std::string> Words(const std::vector<std::string>& texts) {
+  std::vector<std::string> words;
+  for (const std::string& t : texts) {
+    std::string w;
+    for (char c : t + " ")
+      if (c != ' ') {
+        w += c;
+      } else if (!w.empty()) {
+        words.push_back(w);
+        w.clear();
+      }
+  }
+  return words;
+}
+
+TEST(ChartsTest, WrapTextKeepsItemsWholeAndBreaksOnlyWhatMust) {
+  // 10 glyphs at scale 1 are 59 px
+  EXPECT_EQ(WrapText({"AAAA", "BBBB"}, 59, 1), (std::vector<std::string>{"AAAA  BBBB"}));
+  EXPECT_EQ(WrapText({"AAAA", "BBBBB"}, 59, 1), (std::vector<std::string>{"AAAA", "BBBBB"}));
+  // an item wider than a line is broken at its spaces, on lines of its own
+  EXPECT_EQ(WrapText({"X", "AAAA BBBB CCCC", "Y"}, 59, 1),
+            (std::vector<std::string>{"X", "AAAA BBBB", "CCCC", "Y"}));
+  // only a single word wider than a line is shortened
+  const std::vector<std::string> cut = WrapText({"ABCDEFGHIJKLMNOP"}, 59, 1);
+  ASSERT_EQ(cut.size(), 1u);
+  EXPECT_EQ(cut[0], "ABCDEFGH..");
+  EXPECT_TRUE(WrapText({"", "  "}, 59, 1).empty());
+  EXPECT_EQ(WrapText({"AAAA"}, 59, 2), (std::vector<std::string>{"AAAA"}));
+  EXPECT_EQ(WrapText({"AAAA", "BBBB"}, 59, 2), (std::vector<std::string>{"AAAA", "BBBB"}));
+}
+
+TEST(ChartsTest, PolicyMapLegendFitsWholeAtEverySize) {
+  // the label kicklab render policy passes (q_max = lambda + phi * half the goal width)
+  const std::string label = "value (max Q / 110.5)";
+  const std::vector<std::string> want =
+      Words({"ARROW: KICK ANGLE", "COLOUR: " + label, "GREY: UNLEARNED"});
+  const int sizes[][2] = {{160, 120}, {200, 150}, {320, 240}, {400, 300}, {640, 480}, {640, 400},
+                          {800, 600}, {1024, 768}, {1280, 960}, {160, 400}, {4096, 4096}};
+  for (const auto& wh : sizes) {
+    const int w = wh[0], h = wh[1];
+    const ChartLegend legend = PolicyMapLegend(label, w, h);
+    const int pad = 4 * (h >= 400 ? 2 : 1);
+    EXPECT_EQ(Words(legend.lines), want) << w << "x" << h;  // nothing cut, nothing lost
+    for (const std::string& line : legend.lines)
+      EXPECT_LE(TextWidth(line, legend.scale), w - 2 * pad) << w << "x" << h << ": " << line;
+    EXPECT_GE(legend.scale, 1);
+    if (w >= 320) {
+      EXPECT_LE(legend.lines.size(), 2u) << w << "x" << h;
+    }
+  }
+  // at 640x480 the chart's own text size is kept
+  EXPECT_EQ(PolicyMapLegend(label, 640, 480).scale, 2);
+  EXPECT_EQ(PolicyMapLegend(label, 640, 480).lines.size(), 2u);
+}
+
+TEST(ChartsTest, PolicyMapDrawsEveryLegendLine) {
+  // each legend line leaves ink (the legend's dim text colour) in its rows at the bottom
+  const std::string label = "value (max Q / 110.5)";
+  const Image im = RenderPolicyMap({{8, 10, -1, 1, 0.0, 0.9, true}}, sim::FieldSpec{}, "policy", label, 640, 480);
+  const ChartLegend legend = PolicyMapLegend(label, 640, 480);
+  const Eigen::Vector4f dim{0.75f, 0.76f, 0.80f, 1.0f};
+  const int s = legend.scale, pad = 8, n = static_cast<int>(legend.lines.size());
+  const int y_first = im.h - pad - ((n - 1) * kLineAdvance + kGlyphHeight) * s;
+  for (int i = 0; i < n; ++i) {
+    const int y0 = y_first + i * kLineAdvance * s;
+    int ink = 0, x_max = -1;
+    for (int y = y0; y < y0 + kGlyphHeight * s; ++y)
+      for (int x = 0; x < im.w; ++x)
+        if (Near(im.At(x, y), dim, 4)) ++ink, x_max = std::max(x_max, x);
+    EXPECT_GT(ink, 20 * s * s) << "line " << i << ": " << legend.lines[i];
+    EXPECT_LT(x_max, im.w - pad) << "line " << i;
+  }
 }
 
 TEST(ChartsTest, Phase1MapShadesByFitnessAndMarksBest) {

@@ -8,6 +8,7 @@
 #include <iterator>
 #include <string>
 
+#include "learning/atomic_file.h"
 #include "render/font.h"
 #include "robot_models/input_error.h"
 
@@ -98,6 +99,19 @@ TEST(PngTest, FailedRenameLeavesNoFile) {
     EXPECT_EQ(e.path(), target) << "left behind: " << e.path();
   }
   EXPECT_EQ(entries, 1);
+  fs::remove_all(dir);
+}
+
+TEST(PngTest, WritesNothingWhileFileWritesAreDisabled) {
+  // under mpirun only the output rank writes: the same gate as the table files
+  const fs::path dir = TempDir("gate");
+  const std::string path = (dir / "rank1.png").string();
+  learning::SetFileWritesEnabled(false);
+  WritePng(path, Gradient(4, 4));
+  learning::SetFileWritesEnabled(true);
+  EXPECT_TRUE(fs::is_empty(dir)) << "a disabled write left a file in " << dir;
+  WritePng(path, Gradient(4, 4));
+  EXPECT_EQ(ReadFile(path), EncodePng(Gradient(4, 4)));
   fs::remove_all(dir);
 }
 
