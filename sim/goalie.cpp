@@ -187,9 +187,11 @@ void Goalie::Act(World& world) {
     const SkillPlayer& dive = dive_side_ > 0 ? *skills_.dive_left : *skills_.dive_right;
     if (!world.RobotEnabled(robot_)) world.SetRobotEnabled(robot_, true);
     link_->Drive(world, dive.At(prestance_end + (cycle_ - dive_started_cycle_)));
+  } else if (settled_) {
+    // asleep; from cycle 0 when SetSettled() put it there
   } else if (cycle_ < prestance_end) {
     link_->Drive(world, stance.At(cycle_));
-  } else if (!settled_) {
+  } else {
     // holding the pre-stance: once settled the goalie is put to sleep, a statue holding its pose
     // (its motors keep their last, near-zero velocities); a touch of the ball or a dive wakes it
     link_->Drive(world, stance.At(prestance_end - 1));
@@ -199,6 +201,12 @@ void Goalie::Act(World& world) {
     }
   }
   ++cycle_;
+}
+
+void Goalie::SetSettled(World& world, const AgentLinkState& link) {
+  link_->SetState(link);
+  world.SetRobotEnabled(robot_, false);
+  settled_ = true;
 }
 
 bool Goalie::Perceive(World& world) {

@@ -124,6 +124,12 @@ class Goalie {
   double Heading() const { return heading_; }
   GoalieMode Mode() const { return mode_; }
   const GoalieEstimate& LastEstimate() const { return estimate_; }
+  // asleep after its pre-stance; LinkState() is then what a settle cache keeps (kick_episode.h)
+  bool Settled() const { return settled_; }
+  AgentLinkState LinkState() const { return link_->State(); }
+  // after Place(): the caller has written a settled goalie's bodies (asleep) at Position() and
+  // Heading(), so the pre-stance is skipped; `link` is the AgentLink state it settled with
+  void SetSettled(World& world, const AgentLinkState& link);
 
   // the positioning point for a ball at `ball`: on the goal-centre→ball line, distance_m in front
   // of the goal line (at most 1.5 m from the goal centre), and the heading that faces the ball

@@ -19,6 +19,10 @@ KickContext::KickContext(const KickContextOptions& options) : options_(options) 
   if (options.wind_up_cache) {
     setup_.wind_up = BuildWindUpCache(*world_, setup_);
     world_->Restore(initial_);
+    if (options.goalie != GoalieMode::kNone && options.goalie_settle_cache) {
+      setup_.goalie_settle = BuildGoalieSettleCache(*world_, setup_);
+      world_->Restore(initial_);
+    }
   }
 }
 
@@ -57,6 +61,7 @@ std::string EncodeOutcome(const KickOutcome& o) {
   Put(&s, o.max_ball_height_m);
   Put(&s, o.cycles);
   Put(&s, o.wind_up_resume_cycle);
+  Put(&s, static_cast<char>(o.goalie_settle_cached));
   Put(&s, o.stand.p_W.x());
   Put(&s, o.stand.p_W.y());
   Put(&s, o.stand.heading_rad);
@@ -79,6 +84,7 @@ KickOutcome DecodeOutcome(const std::string& s) {
   o.max_ball_height_m = Get<double>(s, &at);
   o.cycles = Get<std::int64_t>(s, &at);
   o.wind_up_resume_cycle = Get<int>(s, &at);
+  o.goalie_settle_cached = Get<char>(s, &at);
   o.stand.p_W.x() = Get<double>(s, &at);
   o.stand.p_W.y() = Get<double>(s, &at);
   o.stand.heading_rad = Get<double>(s, &at);

@@ -17,6 +17,9 @@ struct KickContextOptions {
   BallSpec ball;
   int latency_cycles = 1;
   bool wind_up_cache = false;  // replay the striker's wind-up from a cache (kick_episode.h)
+  // with wind_up_cache and a goalie: also the goalie's settle (GoalieSettleCache), so the one
+  // recorded option covers both robots' motion before the kick
+  bool goalie_settle_cache = true;
 };
 
 class KickContext {

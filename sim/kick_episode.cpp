@@ -1,6 +1,7 @@
 #include "sim/kick_episode.h"
 
 #include <cmath>
+#include <stdexcept>
 
 #include "learning/rng.h"
 #include "sim/agent_link.h"
@@ -84,7 +85,7 @@ std::shared_ptr<const WindUpCache> BuildWindUpCache(World& world, const KickSetu
 }
 
 namespace {
-// the canonical striker state of a cache moved onto the placement X_WC (a turn about z and a shift)
+// the canonical state of a cache moved onto the placement X_WC (a turn about z and a shift)
 std::vector<BodyState> MoveOnto(const std::vector<BodyState>& states, const Eigen::Vector2d& p,
                                 double heading) {
   const Eigen::Matrix3d R = Eigen::AngleAxisd(heading, Eigen::Vector3d::UnitZ()).toRotationMatrix();
@@ -98,7 +99,73 @@ std::vector<BodyState> MoveOnto(const std::vector<BodyState>& states, const Eige
   }
   return out;
 }
+
+// a shape's farthest point from its centre
+double BoundingRadius(const robot_models::CollisionShape& shape) {
+  switch (shape.kind) {
+    case robot_models::ShapeKind::kBox: return shape.size.norm() / 2;
+    case robot_models::ShapeKind::kSphere: return shape.size.x();
+    case robot_models::ShapeKind::kCapsule: return shape.size.x() + shape.size.y() / 2;
+    case robot_models::ShapeKind::kCylinder: return std::hypot(shape.size.x(), shape.size.y() / 2);
+  }
+  return 0.0;
+}
 }  // namespace
+
+bool GoalieSettleCache::Fits(const Eigen::Vector2d& goalie, const Eigen::Vector2d& ball,
+                             const Eigen::Vector2d& striker, int striker_resume,
+                             const FieldSpec& field, double ball_radius_m) const {
+  // the goal's posts, walls and roof lie behind the goal line, the outer walls farther out
+  const double reach = reach_m + clearance_m;
+  return striker_resume >= settle_cycles && (ball - goalie).norm() > reach + ball_radius_m &&
+         (striker - goalie).norm() > 2 * reach && goalie.x() < field.HalfLength() - reach &&
+         goalie.x() > -field.HalfLength() + reach &&
+         std::abs(goalie.y()) < field.HalfWidth() - reach;
+}
+
+std::shared_ptr<const GoalieSettleCache> BuildGoalieSettleCache(World& world,
+                                                                const KickSetup& setup) {
+  auto cache = std::make_shared<GoalieSettleCache>();
+  const Eigen::Vector2d ball(0, 0);  // any ball in play: the goalie settles before it moves
+  world.PlaceBall({ball.x(), ball.y(), world.Ball().radius_m});
+  world.PlaceRobot(0, 0, -30.0, 0);  // the striker parked off the field, asleep
+  world.SetRobotEnabled(0, false);
+  Goalie goalie(setup.goalie_mode, setup.goalie_spec, setup.goalie_skills, 1);
+  goalie.Place(world, ball, 1);
+  // states are kept in the placement frame, so MoveOnto puts them onto any placement
+  const Eigen::Vector2d p = goalie.Position();
+  const Eigen::Matrix3d R =
+      Eigen::AngleAxisd(goalie.Heading(), Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::Vector3d t(p.x(), p.y(), 0);
+  const auto& model = world.Model();
+  auto grow_reach = [&] {
+    for (std::size_t b = 0; b < model.bodies.size(); ++b)
+      for (const auto& shape : model.bodies[b].collisions) {
+        const Eigen::Vector3d c = world.BodyPose(1, static_cast<int>(b)) * shape.X_BS.translation();
+        cache->reach_m = std::max(cache->reach_m, (c - t).head<2>().norm() + BoundingRadius(shape));
+      }
+  };
+  grow_reach();
+  while (!goalie.Settled()) {
+    if (cache->settle_cycles > 1000 || goalie.Dived())
+      throw std::logic_error("goalie settle cache: the goalie did not settle");
+    goalie.Act(world);
+    if (world.Step() != StepStatus::kOk) throw std::logic_error("goalie settle cache: unstable");
+    ++cache->settle_cycles;
+    grow_reach();
+  }
+  for (BodyState b : world.RobotBodyStates(1)) {
+    b.p_W = R.transpose() * (b.p_W - t);
+    b.q_WB = Eigen::Quaterniond(R.transpose()) * b.q_WB;
+    b.v_W = R.transpose() * b.v_W;
+    b.w_W = R.transpose() * b.w_W;
+    cache->states.push_back(b);
+  }
+  for (std::size_t j = 0; j < model.joints.size(); ++j)
+    cache->motor_velocity.push_back(world.JointVelocityCommand(1, static_cast<int>(j)));
+  cache->link = goalie.LinkState();
+  return cache;
+}
 
 KickOutcome RunKickEpisode(World& world, const KickSetup& setup, const KickScenario& sc) {
   KickOutcome out;
@@ -147,6 +214,15 @@ KickOutcome RunKickEpisode(World& world, const KickSetup& setup, const KickScena
                                         world.Model(), world.Ball().radius_m);
     if (resume > 0) world.SetRobotEnabled(0, false);
     out.wind_up_resume_cycle = resume;
+  }
+  if (goalie && setup.goalie_settle && !sc.record &&
+      setup.goalie_settle->Fits(goalie->Position(), sc.ball, out.stand.p_W, resume,
+                                world.Field(), world.Ball().radius_m)) {
+    const GoalieSettleCache& g = *setup.goalie_settle;
+    world.SetRobotBodyStates(1, MoveOnto(g.states, goalie->Position(), goalie->Heading()),
+                             g.motor_velocity);
+    goalie->SetSettled(world, g.link);
+    out.goalie_settle_cached = true;
   }
   std::vector<Eigen::Vector3d> recent;  // ball positions, for the rest test
   out.terminal = KickTerminal::kTimeLimit;

@@ -52,6 +52,7 @@ struct KickOutcome {
   double max_ball_height_m = 0;
   std::int64_t cycles = 0;
   int wind_up_resume_cycle = 0;  // > 0: cycles before it were replayed from the wind-up cache
+  bool goalie_settle_cached = false;  // the goalie slept in its cached settled pose from cycle 0
   StandPose stand;              // where the striker was placed (with the error)
   // with KickScenario::record
   std::vector<Eigen::Vector3d> ball_path;   // per cycle
@@ -75,9 +76,32 @@ struct WindUpCache {
                   double ball_radius_m) const;
 };
 
+// The goalie's pre-stance and settle (until Goalie::Settled() puts it to sleep), simulated once and
+// moved rigidly onto each episode's goalie placement, so the goalie sleeps in its settled pose from
+// cycle 0 instead of being simulated for its first `settle_cycles`. Used only when nothing could
+// have reached it meanwhile: the striker replays its wind-up (asleep, the ball at rest) for at
+// least that long, and the ball, the striker and the goal are beyond its reach. Like the wind-up
+// cache it is the same motion up to rounding, so outcomes agree in statistics, not bit for bit
+// (tests/sim/goalie_settle_test.cpp); kicks and dives stay bit-identical until the ball meets the
+// goalie. Never used when recording.
+struct GoalieSettleCache {
+  std::vector<BodyState> states;       // goalie bodies, asleep, in its placement frame
+  std::vector<double> motor_velocity;  // hinge targets it sleeps with
+  AgentLinkState link;
+  int settle_cycles = 0;  // cycles the full simulation needs to put it to sleep
+  double reach_m = 0;     // farthest horizontal reach of a goalie shape from its torso meanwhile
+  double clearance_m = 0.1;
+  // for a goalie placed at `goalie` (torso xy), the ball at `ball` and the striker's torso at
+  // `striker`, asleep for the first `striker_resume` cycles
+  bool Fits(const Eigen::Vector2d& goalie, const Eigen::Vector2d& ball,
+            const Eigen::Vector2d& striker, int striker_resume, const FieldSpec& field,
+            double ball_radius_m) const;
+};
+
 // the static parts of an episode, built once
 struct KickSetup {
   std::shared_ptr<const WindUpCache> wind_up;  // optional
+  std::shared_ptr<const GoalieSettleCache> goalie_settle;  // optional, needs goalie_mode
   std::shared_ptr<const SkillPlayer> skill;
   GoalieMode goalie_mode = GoalieMode::kNone;
   GoalieSpec goalie_spec;
@@ -88,6 +112,9 @@ struct KickSetup {
 // simulates setup.skill once on robot 0 at the canonical pose (the world is left dirty: restore it)
 std::shared_ptr<const WindUpCache> BuildWindUpCache(World& world, const KickSetup& setup,
                                                     double torso_z_m = 0.39);
+
+// settles setup's goalie once as robot 1 (the world is left dirty: restore it)
+std::shared_ptr<const GoalieSettleCache> BuildGoalieSettleCache(World& world, const KickSetup& setup);
 
 // the world must hold 1 robot (no goalie) or 2 (robot 1 is the goalie)
 KickOutcome RunKickEpisode(World& world, const KickSetup& setup, const KickScenario& scenario);

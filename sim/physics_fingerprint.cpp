@@ -71,6 +71,7 @@ std::string PhysicsFingerprint(const KickContext& ctx) {
   AddSkill(f, "kick", setup.skill->GetSkill());
   f.Add("latency", setup.latency_cycles);
   if (setup.wind_up) f.Add("wind_up_cache", true);
+  if (setup.goalie_settle) f.Add("goalie_settle_cache", true);
   f.Add("goalie", GoalieModeName(setup.goalie_mode));
   if (setup.goalie_mode != GoalieMode::kNone) {
     const GoalieSpec& g = setup.goalie_spec;

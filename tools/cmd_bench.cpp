@@ -1,4 +1,5 @@
 // kicklab bench world|...: throughput figures on the scenarios the tests use.
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <nlohmann/json.hpp>
@@ -47,10 +48,13 @@ nlohmann::json BenchStand(int steps) {
   return {{"steps_per_s", steps / wall}, {"sim_s_per_wall_s", steps * 0.02 / wall}};
 }
 
+// the largest peak RSS of one worker: this process when it ran the episodes itself (--jobs 1), else
+// the largest of its reaped worker processes, whichever is larger
 double PeakRssMb() {
-  rusage u{};
-  getrusage(RUSAGE_SELF, &u);
-  return u.ru_maxrss / 1024.0;  // kB on Linux
+  rusage self{}, children{};
+  getrusage(RUSAGE_SELF, &self);
+  getrusage(RUSAGE_CHILDREN, &children);
+  return std::max(self.ru_maxrss, children.ru_maxrss) / 1024.0;  // kB on Linux
 }
 
 // the fixed scenarios shared with the tests: the paper's stand, ball at a Table III point
@@ -73,10 +77,11 @@ nlohmann::json BenchKicks(sim::GoalieMode goalie, double ball_x, int n, int jobs
   const auto t0 = std::chrono::steady_clock::now();
   const auto outcomes = sim::RunKicks(ctx, BenchScenarios(n, ball_x), jobs);
   const double wall = Seconds(t0, std::chrono::steady_clock::now());
-  double sim_s = 0, replayed = 0;
+  double sim_s = 0, replayed = 0, settles_cached = 0;
   for (const auto& o : outcomes) {
     sim_s += o.cycles * ctx.GetWorld().Physics().step_s;
     replayed += o.wind_up_resume_cycle;
+    settles_cached += o.goalie_settle_cached;
   }
   const int cores = jobs == 0 ? learning::OnlineCores() : jobs;
   return {{"episodes", n},
@@ -87,6 +92,7 @@ nlohmann::json BenchKicks(sim::GoalieMode goalie, double ball_x, int n, int jobs
           {"workers", cores},
           {"wind_up_cache", cached},
           {"striker_cycles_replayed_per_episode", replayed / n},
+          {"goalie_settle_cached_fraction", settles_cached / n},
           {"peak_rss_mb", PeakRssMb()}};
 }
 

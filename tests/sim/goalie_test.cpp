@@ -22,8 +22,12 @@ constexpr double kServerReachM[] = {0.27, 0.56, 0.89, 0.97, 0.97};  // at 0.2, 0
 constexpr double kServerReachTolM = 0.05;
 // kicklab's dive reaches about 6 cm less than the server's from 0.4 s on (0.49 / 0.67 / 0.83 /
 // 0.91 / 0.90 at 0.4 / 0.5 / 0.6 / 0.8 / 1.0 s) with the PD law, gains, pre-stance and latency as
-// specified; the cause lies in the shared physics (reported, not patched here). Those reaches are
-// held to this wider band so that a regression still shows.
+// specified. A check of contacts, surface combination, hinge effector and stop rule, the .skl
+// timing, the setup and the URDF against the spec found no mismatch. The dive is knife-edge in
+// the pre-stance state: the robot is still rocking at t = 0 and leaves the ground (both feet) from
+// 0.06 to 0.3 s, and moving the placement height by 0.5 mm flips the 0.4 s reach between ~0.50
+// and ~0.56 m (over 0.380 ... 0.400 m: 0.54 ± 0.02 / 0.85 ± 0.02 / 0.89 ± 0.03 at 0.4 / 0.6 /
+// 0.8 s). Those reaches are held to this wider band so that a regression still shows.
 constexpr double kKnownDeviationTolM = 0.08;
 
 const GoalieSkills& Skills() {
