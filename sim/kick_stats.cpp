@@ -11,7 +11,7 @@ double KickFitness(const KickOutcome& o, const FitnessWeights& w) {
 
 KickStats SummarizeKicks(const std::vector<KickOutcome>& outcomes, const FitnessWeights& w) {
   KickStats s;
-  std::vector<double> range, offset, fitness, contact;
+  std::vector<double> range, offset, fitness, contact, height;
   for (const auto& o : outcomes) {
     range.push_back(o.kick_range_m);
     offset.push_back(o.kick_offset_m);
@@ -19,12 +19,17 @@ KickStats SummarizeKicks(const std::vector<KickOutcome>& outcomes, const Fitness
     if (o.touched) contact.push_back(o.time_to_contact_s);
     s.falls += o.fell ? 1 : 0;
     s.misses += o.touched ? 0 : 1;
+    height.push_back(o.max_ball_height_m);
+    ++s.terminals[KickTerminalName(o.terminal)];
+    s.goalie_touched += o.goalie_touched ? 1 : 0;
+    s.goalie_dived += o.goalie_dived ? 1 : 0;
   }
   s.trials = static_cast<int>(outcomes.size());
   s.kick_range_m = learning::Summarize(range);
   s.kick_offset_m = learning::Summarize(offset);
   s.fitness = learning::Summarize(fitness);
   s.time_to_contact_s = learning::Summarize(contact);
+  s.max_ball_height_m = learning::Summarize(height);
   return s;
 }
 
@@ -35,7 +40,11 @@ nlohmann::json KickStatsJson(const KickStats& s) {
           {"fitness", learning::SummaryToJson(s.fitness)},
           {"falls", s.falls},
           {"misses", s.misses},
-          {"time_to_contact_s", learning::SummaryToJson(s.time_to_contact_s)}};
+          {"time_to_contact_s", learning::SummaryToJson(s.time_to_contact_s)},
+          {"max_ball_height_m", learning::SummaryToJson(s.max_ball_height_m)},
+          {"terminals", s.terminals},
+          {"goalie_touched", s.goalie_touched},
+          {"goalie_dived", s.goalie_dived}};
 }
 
 }  // namespace sim

@@ -1,6 +1,8 @@
 #pragma once
 // Kick statistics and the paper's phase-1 fitness (Eq. 1, α = 100, β = 20).
+#include <map>
 #include <nlohmann/json.hpp>
+#include <string>
 #include <vector>
 
 #include "learning/stats.h"
@@ -18,13 +20,17 @@ double KickFitness(const KickOutcome& outcome, const FitnessWeights& w = {});
 
 struct KickStats {
   int trials = 0;
-  learning::Summary kick_range_m, kick_offset_m, fitness, time_to_contact_s;
+  learning::Summary kick_range_m, kick_offset_m, fitness, time_to_contact_s, max_ball_height_m;
   int falls = 0;
   int misses = 0;
+  std::map<std::string, int> terminals;  // KickTerminalName -> count (how each kick ended)
+  int goalie_touched = 0;
+  int goalie_dived = 0;
 };
 KickStats SummarizeKicks(const std::vector<KickOutcome>& outcomes, const FitnessWeights& w = {});
 // {"trials", "kick_range_m": {"mean","sd","min","max"}, "kick_offset_m", "fitness", "falls",
-//  "misses", "time_to_contact_s"}: the `kicklab kick --json` contract
+//  "misses", "time_to_contact_s", "max_ball_height_m", "terminals": {"goal": n, ...},
+//  "goalie_touched", "goalie_dived"}: the `kicklab kick --json` contract
 nlohmann::json KickStatsJson(const KickStats& stats);
 
 }  // namespace sim

@@ -58,7 +58,11 @@ void Run(const KickOptions& o) {
   line("kick_offset_m", stats.kick_offset_m);
   line("fitness", stats.fitness);
   line("time_to_contact_s", stats.time_to_contact_s);
-  std::printf("  falls %d, misses %d\n", stats.falls, stats.misses);
+  line("max_ball_height_m", stats.max_ball_height_m);
+  std::printf("  falls %d, misses %d, goalie touched %d, goalie dived %d\n  ended:", stats.falls,
+              stats.misses, stats.goalie_touched, stats.goalie_dived);
+  for (const auto& [name, n] : stats.terminals) std::printf(" %s %d", name.c_str(), n);
+  std::printf("\n");
 }
 
 }  // namespace

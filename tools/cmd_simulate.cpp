@@ -17,6 +17,7 @@ struct BallOptions {
   std::string vel;
   std::string csv;
   double max_s = 60.0;
+  double rest_speed = 0.001;  // m/s; as tests/sim/ball_roll_test.cpp, < 1 mm left to roll
 };
 
 void RunBall(const BallOptions& o) {
@@ -24,7 +25,8 @@ void RunBall(const BallOptions& o) {
   const auto v = ParseNumberList("--vel", o.vel, 3);
   auto world = sim::MakeDefaultWorld(0);
   const sim::BallRollResult r =
-      sim::RunBallRoll(*world, {p[0], p[1]}, {v[0], v[1], v[2]}, RequireFinite("--max-s", o.max_s));
+      sim::RunBallRoll(*world, {p[0], p[1]}, {v[0], v[1], v[2]}, RequireFinite("--max-s", o.max_s),
+                       RequireFinite("--rest-speed", o.rest_speed));
   if (!o.csv.empty()) {
     std::ostringstream csv;
     csv.precision(9);
@@ -83,6 +85,7 @@ void AddSimulateCommand(CLI::App& app) {
   b->add_option("--vel", ball->vel, "launch velocity VX,VY,VZ in m/s")->required();
   b->add_option("--csv", ball->csv, "write one row per cycle: t_s,x_m,y_m,z_m,vx,vy,vz");
   b->add_option("--max-s", ball->max_s, "time limit in s (default 60)");
+  b->add_option("--rest-speed", ball->rest_speed, "speed in m/s below which the ball is at rest (default 0.001)");
   b->callback([ball] { RunBall(*ball); });
   auto stand = std::make_shared<StandOptions>();
   auto* s = cmd->add_subcommand("stand", "a Nao type 4 at (-1, 0) facing +x, every joint commanded 0");
