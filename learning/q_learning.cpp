@@ -4,6 +4,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "learning/baseline.h"
 #include "learning/kick_actions.h"
 #include "robot_models/input_error.h"
 
@@ -27,18 +28,21 @@ void ValidateQLearnerConfig(const QLearnerConfig& c) {
   Require(c.alpha > 0.0 && c.alpha <= 1.0,
           "q-learning config: field 'alpha': expected a number in (0, 1]");
   Require(std::isfinite(c.initial_q), "q-learning config: field 'initial_q': expected a finite number");
+  Require(std::isfinite(c.start_mouth_q) && c.start_mouth_q >= 0.0,
+          "q-learning config: field 'start_mouth_q': expected a finite number >= 0");
   Require(c.max_kicks_per_episode >= 1,
           "q-learning config: field 'max_kicks_per_episode': expected an integer >= 1");
   Require(c.batch_size >= 1, "q-learning config: field 'batch_size': expected an integer >= 1");
   ValidateRewardSpec(c.reward);
 }
 
-int EpsilonGreedy(const QTable& q, int state, double epsilon, Rng& rng) {
+int EpsilonGreedy(const QTable& q, int state, double epsilon, Rng& rng,
+                  const std::vector<int>& not_greedy) {
   if (!InUnit(epsilon)) throw std::invalid_argument("EpsilonGreedy: epsilon must be in [0, 1]");
   if (rng.Uniform01() < epsilon) {
     return static_cast<int>(rng.UniformInt(static_cast<std::uint64_t>(q.NumActions())));
   }
-  return q.GreedyAction(state);
+  return q.GreedyActionExcept(state, not_greedy);
 }
 
 double QTarget(const QTable& q, const Transition& t, double gamma) {
@@ -54,6 +58,11 @@ double ApplyQUpdate(QTable& q, const Transition& t, double gamma, double alpha) 
   return v;
 }
 
+double LearningRate(const QLearnerConfig& c, const QTable& q, int state, int action) {
+  if (!c.alpha_by_visits) return c.alpha;
+  return 1.0 / (static_cast<double>(q.Visits(state, action)) + 1.0);
+}
+
 QLearner::QLearner(const QLearnerConfig& config, const FieldGrid& grid,
                    std::vector<int> start_blocks, std::uint64_t seed)
     : config_(config), grid_(grid), start_blocks_(std::move(start_blocks)), seed_(seed) {
@@ -65,6 +74,19 @@ QLearner::QLearner(const QLearnerConfig& config, const FieldGrid& grid,
                                   std::to_string(grid_.NumBlocks()) + ")");
   }
   q_ = QTable(grid_.NumStates(), kNumActions, config_.initial_q);
+  if (config_.start_mouth_q > 0.0) {
+    const BaselineConfig goal;  // goal line and posts
+    for (int b : start_blocks_) {
+      const auto c = grid_.Centre(b);
+      if (c.x() >= goal.goal_x) continue;
+      for (int a = 0; a < kNumActions; ++a) {
+        const double angle = AngleOfAction(a);
+        const double y = c.y() + (goal.goal_x - c.x()) * std::tan(angle);
+        if (std::abs(angle) < 0.5 * M_PI && std::abs(y) < goal.post_y)
+          q_.SetValue(b, a, config_.start_mouth_q);
+      }
+    }
+  }
   // terminal states have no future: their Q stays 0 whatever initial_q is
   for (int s : {grid_.GoalState(), grid_.FailState()}) {
     for (int a = 0; a < kNumActions; ++a) q_.SetValue(s, a, 0.0);
@@ -109,7 +131,10 @@ std::vector<KickRequest> QLearner::ProposeKicks(std::int64_t episode_limit) {
       s.ball_y = p.y();
     }
     if (!s.active) continue;
-    s.pending_action = EpsilonGreedy(q_, s.state, config_.epsilon, rng);
+    std::vector<int> proposed_here;
+    for (const auto& r : requests)
+      if (r.state == s.state && q_.Visits(r.state, r.action) == 0) proposed_here.push_back(r.action);
+    s.pending_action = EpsilonGreedy(q_, s.state, config_.epsilon, rng, proposed_here);
     requests.push_back(RequestOf(i));
   }
   awaiting_outcomes_ = !requests.empty();
@@ -179,20 +204,20 @@ void QLearner::ApplyOutcomes(const std::vector<KickOutcomeLite>& outcomes) {
       t.reward = GoalReward(o.ball_y_for_reward, config_.reward);
       t.next_state = grid_.GoalState();
       t.terminal = true;
-      ApplyQUpdate(q_, t, config_.gamma, config_.alpha);
+      ApplyQUpdate(q_, t, config_.gamma, LearningRate(config_, q_, t.state, t.action));
       FinishEpisode(s, true, false, t.reward);
     } else if (o.terminal == KickTerminal::kFail || next_block < 0) {
       // a ball at rest off the grid is out of the field: fail
       t.reward = 0.0;
       t.next_state = grid_.FailState();
       t.terminal = true;
-      ApplyQUpdate(q_, t, config_.gamma, config_.alpha);
+      ApplyQUpdate(q_, t, config_.gamma, LearningRate(config_, q_, t.state, t.action));
       FinishEpisode(s, false, false, 0.0);
     } else {
       t.reward = 0.0;
       t.next_state = next_block;
       t.terminal = false;
-      ApplyQUpdate(q_, t, config_.gamma, config_.alpha);
+      ApplyQUpdate(q_, t, config_.gamma, LearningRate(config_, q_, t.state, t.action));
       if (s.kicks >= config_.max_kicks_per_episode) {
         FinishEpisode(s, false, true, 0.0);
       } else {

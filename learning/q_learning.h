@@ -22,7 +22,15 @@ struct QLearnerConfig {
   double epsilon = 0.1;  // exploration probability, [0, 1]; paper 0.1
   double gamma = 0.9;    // discount, [0, 1]; paper 0.9
   double alpha = 1.0;    // learning rate, (0, 1]; 1 = the paper's rule Q(s,a) = target
+  // alpha = 1 / n(s,a) instead of `alpha`: Q(s,a) is the mean of all its targets so far (the
+  // sample average of Sutton & Barto §2.4), so one noisy kick neither makes nor breaks an angle
+  bool alpha_by_visits = false;
   double initial_q = 0.0;  // initial Q of every block state (terminal states stay 0), finite
+  // > 0: in the start blocks, the angles whose line from the block centre crosses the goal mouth
+  // start at this value instead of initial_q. Optimism (above the largest reward, 110.5) makes
+  // the greedy choice try each such angle once before it settles; kept to the start blocks so that
+  // kicks into unexplored blocks do not look promising through gamma * max Q(s')
+  double start_mouth_q = 0.0;
   int max_kicks_per_episode = 10;  // >= 1; a chain still running after this many kicks ends unscored
   int batch_size = 16;             // episodes in flight per round, >= 1 (changes the result)
   RewardSpec reward;               // Eq. 4, lambda = 100, phi = 10
@@ -42,11 +50,15 @@ struct Transition {
 
 // with probability epsilon a uniform action over all actions, else QTable::GreedyAction; always
 // draws one Uniform01 (and one UniformInt when exploring)
-int EpsilonGreedy(const QTable& q, int state, double epsilon, Rng& rng);
+// `not_greedy`: actions the greedy branch skips (see QLearner::ProposeKicks)
+int EpsilonGreedy(const QTable& q, int state, double epsilon, Rng& rng,
+                  const std::vector<int>& not_greedy = {});
 // r (terminal) or r + gamma * max_a' Q(s', a')
 double QTarget(const QTable& q, const Transition& t, double gamma);
 // Q(s,a) <- (1 - alpha) Q(s,a) + alpha * target, visit count + 1; returns the new value
 double ApplyQUpdate(QTable& q, const Transition& t, double gamma, double alpha);
+// the learning rate the config gives the next update of (state, action)
+double LearningRate(const QLearnerConfig& config, const QTable& q, int state, int action);
 
 enum class KickTerminal : int { kContinue = 0, kGoal = 1, kFail = 2 };
 
@@ -125,7 +137,11 @@ class QLearner {
            std::uint64_t seed);
 
   // one kick per active slot, in slot order; free slots start new episodes first (episode index
-  // < episode_limit). Empty when nothing is left to do. Throws std::logic_error if the previous
+  // < episode_limit). A greedy pick skips the never-tried actions already proposed this round in
+  // the same state: their value is only the initial guess, which one outcome replaces, so a
+  // sequential learner would not try one twice on it (without this, an optimistic sweep with a
+  // batch of 16 in one block tries each action 16 times).
+  // Empty when nothing is left to do. Throws std::logic_error if the previous
   // round's outcomes have not been applied.
   std::vector<KickRequest> ProposeKicks(std::int64_t episode_limit = kNoLimit);
   // the requests of the round waiting for outcomes (e.g. after FromState), else empty

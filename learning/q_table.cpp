@@ -1,5 +1,7 @@
 #include "learning/q_table.h"
 
+#include <algorithm>
+
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -65,16 +67,23 @@ void CheckState(int state, int num_states) {
 
 }  // namespace
 
-int QTable::GreedyAction(int state) const {
+int QTable::GreedyAction(int state) const { return GreedyActionExcept(state, {}); }
+
+int QTable::GreedyActionExcept(int state, const std::vector<int>& excluded) const {
   CheckState(state, num_states_);
   const double* row = &q_[Index(state, 0)];
   // distance from the middle in half-steps (integers, so the tie-break is exact)
   auto twice_dist = [this](int a) { return std::abs(2 * a - (num_actions_ - 1)); };
-  int best = 0;
-  for (int a = 1; a < num_actions_; ++a) {
-    if (row[a] > row[best] || (row[a] == row[best] && twice_dist(a) < twice_dist(best))) best = a;
+  auto is_excluded = [&](int a) {
+    return std::find(excluded.begin(), excluded.end(), a) != excluded.end();
+  };
+  int best = -1;
+  for (int a = 0; a < num_actions_; ++a) {
+    if (is_excluded(a)) continue;
+    if (best < 0 || row[a] > row[best] || (row[a] == row[best] && twice_dist(a) < twice_dist(best)))
+      best = a;
   }
-  return best;
+  return best < 0 ? GreedyActionExcept(state, {}) : best;
 }
 
 double QTable::MaxValue(int state) const { return Value(state, GreedyAction(state)); }

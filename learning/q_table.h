@@ -25,6 +25,8 @@ class QTable {
   void SetVisits(int state, int action, std::uint32_t n) { visits_[Index(state, action)] = n; }
   // greedy action; ties go to the action nearest the middle of the range (kickAngle 0), then lower
   int GreedyAction(int state) const;
+  // the same among the actions not in `excluded`; GreedyAction(state) if that leaves none
+  int GreedyActionExcept(int state, const std::vector<int>& excluded) const;
   double MaxValue(int state) const;
   std::uint64_t StateVisits(int state) const;
 

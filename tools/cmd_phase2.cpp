@@ -21,8 +21,9 @@ struct Phase2Options {
   std::string blocks = "table3";
   std::int64_t episodes = 2000;
   std::string goalie = "diving";
-  double alpha = 1.0;
+  std::string alpha = "1";  // a number in (0, 1], or "visits" for 1/n(s,a)
   double epsilon = 0.1, gamma = 0.9, initial_q = 0.0;
+  double start_mouth_q = 0.0;
   int batch = 16;
   int max_kicks = 10;
   std::uint64_t seed = 1;
@@ -54,8 +55,16 @@ void Run(const Phase2Options& o) {
   learning::QLearnerConfig cfg;
   cfg.epsilon = o.epsilon;
   cfg.gamma = o.gamma;
-  cfg.alpha = o.alpha;
+  if (o.alpha == "visits") {
+    cfg.alpha_by_visits = true;
+  } else {
+    const auto a = ParseNumberList("--alpha", o.alpha, 1);
+    cfg.alpha = a[0];
+    if (!(cfg.alpha > 0.0 && cfg.alpha <= 1.0))
+      throw robot_models::InputError("--alpha: expected a number in (0, 1] or 'visits', got '" + o.alpha + "'");
+  }
   cfg.initial_q = o.initial_q;
+  cfg.start_mouth_q = o.start_mouth_q;
   cfg.batch_size = o.batch;
   cfg.max_kicks_per_episode = o.max_kicks;
   learning::ValidateQLearnerConfig(cfg);
@@ -68,8 +77,10 @@ void Run(const Phase2Options& o) {
   config["episodes"] = o.episodes;
   config["epsilon"] = o.epsilon;
   config["gamma"] = o.gamma;
-  config["alpha"] = o.alpha;
+  if (cfg.alpha_by_visits) config["alpha"] = "visits";
+  else config["alpha"] = cfg.alpha;
   config["initial_q"] = o.initial_q;
+  config["start_mouth_q"] = o.start_mouth_q;
   config["batch_size"] = o.batch;
   config["max_kicks_per_episode"] = o.max_kicks;
   config["actions"] = learning::kNumActions;
@@ -132,10 +143,11 @@ void AddPhase2Command(CLI::App& app) {
   cmd->add_option("--blocks", o->blocks, "table3 | all | X,Y[;X,Y...] start blocks (default table3)");
   cmd->add_option("--episodes", o->episodes, "episodes in all (default 2000)")->check(CLI::Range(std::int64_t{1}, std::int64_t{1} << 40));
   cmd->add_option("--goalie", o->goalie, "diving | standing | none (default diving)");
-  cmd->add_option("--alpha", o->alpha, "learning rate in (0, 1]; 1 = the paper's rule (default 1)");
+  cmd->add_option("--alpha", o->alpha, "learning rate in (0, 1], 1 = the paper's rule, or 'visits' = 1/n(s,a), the running mean (default 1)");
   cmd->add_option("--epsilon", o->epsilon, "exploration (default 0.1)");
   cmd->add_option("--gamma", o->gamma, "discount (default 0.9)");
   cmd->add_option("--initial-q", o->initial_q, "initial Q of block states (default 0)");
+  cmd->add_option("--start-mouth-q", o->start_mouth_q, "initial Q of the start blocks' angles aimed into the goal mouth (default 0: off; e.g. 110.5, above every reward)");
   cmd->add_option("--batch", o->batch, "episodes in flight per round (default 16; part of the result)")->check(CLI::Range(1, 4096));
   cmd->add_option("--max-kicks", o->max_kicks, "kicks per episode before it ends unscored (default 10)")->check(CLI::Range(1, 100));
   cmd->add_option("--seed", o->seed, "seed (default 1)");

@@ -110,8 +110,15 @@ learning::QLearner ReadLearnerCheckpoint(const std::string& path, const nlohmann
     const nlohmann::json& p = c.payload;
     s.config.epsilon = config.at("epsilon").get<double>();
     s.config.gamma = config.at("gamma").get<double>();
-    s.config.alpha = config.at("alpha").get<double>();
+    if (config.at("alpha").is_string()) {
+      if (config.at("alpha").get<std::string>() != "visits")
+        throw robot_models::InputError(path + ": field created_by.config.alpha: expected a number or \"visits\"");
+      s.config.alpha_by_visits = true;
+    } else {
+      s.config.alpha = config.at("alpha").get<double>();
+    }
     s.config.initial_q = config.at("initial_q").get<double>();
+    s.config.start_mouth_q = config.at("start_mouth_q").get<double>();
     s.config.batch_size = config.at("batch_size").get<int>();
     s.config.max_kicks_per_episode = config.at("max_kicks_per_episode").get<int>();
     s.seed = p.at("seed").get<std::uint64_t>();

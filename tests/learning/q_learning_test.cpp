@@ -4,6 +4,7 @@
 #include <cmath>
 #include <map>
 #include <numbers>
+#include <set>
 
 #include <gtest/gtest.h>
 
@@ -110,6 +111,83 @@ TEST(QUpdateTest, PaperRuleAndLearningRate) {
   q.SetValue(0, 9, 40.0);
   EXPECT_DOUBLE_EQ(ApplyQUpdate(q, {0, 9, 100.0, 2, true}, 0.9, 0.25), 0.75 * 40.0 + 0.25 * 100.0);
   EXPECT_DOUBLE_EQ(QTarget(q, {0, 9, 1.0, 1, false}, 0.5), 1.0 + 0.5 * 50.0);
+}
+
+TEST(QUpdateTest, AlphaByVisitsIsTheRunningMean) {
+  QLearnerConfig c;
+  c.alpha_by_visits = true;
+  QTable q(3, kNumActions, 200.0);  // an optimistic start is replaced by the first target
+  const std::vector<double> rewards = {100.0, 0.0, 0.0, 110.0, 0.0};
+  double sum = 0.0;
+  for (std::size_t i = 0; i < rewards.size(); ++i) {
+    sum += rewards[i];
+    const double v = ApplyQUpdate(q, {0, 3, rewards[i], 2, true}, 0.9, LearningRate(c, q, 0, 3));
+    EXPECT_NEAR(v, sum / static_cast<double>(i + 1), 1e-12) << "after " << i + 1 << " updates";
+  }
+  EXPECT_EQ(q.Visits(0, 3), rewards.size());
+  c.alpha_by_visits = false;
+  c.alpha = 0.3;
+  EXPECT_EQ(LearningRate(c, q, 0, 3), 0.3);
+}
+
+TEST(QLearnerTest, StartMouthQIsOptimisticOnlyInsideTheMouthOfStartBlocks) {
+  QLearnerConfig c;
+  c.initial_q = 1.0;
+  c.start_mouth_q = 110.5;
+  const FieldGrid grid;
+  const int block = grid.BlockOf(12.1, 0.1);  // centre (12.25, 0.333), 2.75 m from the line
+  const int beside = grid.BlockOf(14.9, 5.0);  // level with the goal line: no kick into the mouth
+  const QLearner learner(c, grid, {block, beside}, 1);
+  const QTable& q = learner.Table();
+  const double y = grid.Centre(block).y(), dx = 15.0 - grid.Centre(block).x();
+  int optimistic = 0;
+  for (int a = 0; a < kNumActions; ++a) {
+    const double at_line = y + dx * std::tan(AngleOfAction(a));
+    const double want = std::abs(at_line) < 1.05 ? 110.5 : 1.0;
+    EXPECT_EQ(q.Value(block, a), want) << "action " << a;
+    optimistic += q.Value(block, a) > 1.0 ? 1 : 0;
+  }
+  // the mouth spans atan(0.717 / 2.75) + atan(1.383 / 2.75) = 0.721 rad ~ 83 actions at pi/360
+  EXPECT_NEAR(optimistic, 83, 1);
+  EXPECT_EQ(q.Value(block, kStraightAction), 110.5);
+  for (int a = 0; a < kNumActions; a += 30) EXPECT_EQ(q.Value(beside, a), 1.0);
+  // blocks that are not start blocks keep initial_q; terminal states stay 0
+  EXPECT_EQ(q.Value(grid.BlockOf(12.6, 0.1), kStraightAction), 1.0);
+  EXPECT_EQ(q.Value(grid.GoalState(), kStraightAction), 0.0);
+  QLearnerConfig bad = c;
+  bad.start_mouth_q = std::nan("");
+  EXPECT_THROW(ValidateQLearnerConfig(bad), robot_models::InputError);
+}
+
+TEST(QLearnerTest, OneRoundNeverProposesTheSameGreedyActionTwiceInAState) {
+  QLearnerConfig c;
+  c.epsilon = 0.0;
+  c.initial_q = 110.5;
+  c.batch_size = 16;
+  const FieldGrid grid;
+  const int block = grid.BlockOf(12.1, 0.1);
+  QLearner learner(c, grid, {block}, 3);
+  const auto requests = learner.ProposeKicks();
+  ASSERT_EQ(requests.size(), 16u);
+  std::set<int> actions;
+  for (const auto& r : requests) actions.insert(r.action);
+  EXPECT_EQ(actions.size(), 16u);
+  // all ties: straight first, then outward in the table's tie order
+  EXPECT_EQ(requests[0].action, kStraightAction);
+  EXPECT_EQ(requests[1].action, kStraightAction - 1);
+  EXPECT_EQ(requests[2].action, kStraightAction + 1);
+}
+
+TEST(QTableTest, GreedyActionExceptSkipsAndFallsBack) {
+  QTable q(1, kNumActions, 0.0);
+  q.SetValue(0, 10, 5.0);
+  q.SetValue(0, 20, 4.0);
+  EXPECT_EQ(q.GreedyActionExcept(0, {}), 10);
+  EXPECT_EQ(q.GreedyActionExcept(0, {10}), 20);
+  EXPECT_EQ(q.GreedyActionExcept(0, {10, 20}), kStraightAction);
+  std::vector<int> all(kNumActions);
+  for (int a = 0; a < kNumActions; ++a) all[a] = a;
+  EXPECT_EQ(q.GreedyActionExcept(0, all), 10);
 }
 
 TEST(EpsilonGreedyTest, Frequencies) {
@@ -329,11 +407,14 @@ TEST(QLearnerTest, ChainCapAndOffGridFail) {
   QLearner stuck(c, grid, {5}, 1);
   const auto first = stuck.ProposeKicks();
   ASSERT_EQ(first.size(), 2u);
+  // both untried: the second slot takes the next action in tie order, not the same one again
   EXPECT_EQ(first[0].action, kStraightAction);
+  EXPECT_EQ(first[1].action, kStraightAction - 1);
   stuck.ApplyOutcomes({stay(first[0]), stay(first[1])});
-  // non-terminal update into the same block: 0 + gamma * max Q(block) = 0.9 * 5, twice
+  // non-terminal update into the same block: 0 + gamma * max Q(block) = 0.9 * 5
   EXPECT_DOUBLE_EQ(stuck.Table().Value(5, kStraightAction), 4.5);
-  EXPECT_EQ(stuck.Table().Visits(5, kStraightAction), 2u);
+  EXPECT_EQ(stuck.Table().Visits(5, kStraightAction), 1u);
+  EXPECT_EQ(stuck.Table().Visits(5, kStraightAction - 1), 1u);
   int kicks = 2;
   stuck.Train(
       [&](const KickRequest& r) {
