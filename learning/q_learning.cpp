@@ -1,6 +1,7 @@
 #include "learning/q_learning.h"
 
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 #include <string>
 
@@ -82,7 +83,7 @@ QLearner::QLearner(const QLearnerConfig& config, const FieldGrid& grid,
       for (int a = 0; a < kNumActions; ++a) {
         const double angle = AngleOfAction(a);
         const double y = c.y() + (goal.goal_x - c.x()) * std::tan(angle);
-        if (std::abs(angle) < 0.5 * M_PI && std::abs(y) < goal.post_y)
+        if (std::abs(angle) < 0.5 * std::numbers::pi && std::abs(y) < goal.post_y)
           q_.SetValue(b, a, config_.start_mouth_q);
       }
     }
