@@ -77,7 +77,8 @@ nlohmann::json Payload(const std::string& path) {
 TEST(DeterminismTest, Phase2PolicyIsByteIdenticalForOneAndTwoWorkers) {
   const std::string dir = TempDir("jobs");
   const std::string common = "phase2 --stand " + kGolden + "/kick_stand.json --blocks 12,0 "
-                             "--episodes 6 --batch 3 --goalie diving --eval-kicks 2 --quiet --seed 3";
+                             "--episodes 6 --batch 3 --goalie diving --eval-kicks 2 --quiet --seed 3 "
+                             "--alpha visits --start-mouth-q 110.5";  // the Table III settings
   ASSERT_EQ(RunKicklab(common + " --jobs 1 --out " + dir + "/one.json"), 0);
   ASSERT_EQ(RunKicklab(common + " --jobs 2 --out " + dir + "/two.json"), 0);
   const auto one = Payload(dir + "/one.json"), two = Payload(dir + "/two.json");
@@ -91,6 +92,14 @@ TEST(CliTest, UnknownOptionAndBadNumbersExitWithTwo) {
   EXPECT_EQ(RunKicklab("kick --radius nan --trials 1"), 2);
   EXPECT_EQ(RunKicklab("simulate ball --vel 1,2"), 2);
   EXPECT_EQ(RunKicklab("inspect --urdf /nonexistent.urdf"), 2);
+  const std::string dir = TempDir("badphase2");
+  const std::string phase2 = "phase2 --stand " + kGolden + "/kick_stand.json --blocks 12,0 "
+                             "--episodes 1 --quiet --out " + dir + "/p.json";
+  EXPECT_EQ(RunKicklab(phase2 + " --alpha 2"), 2);
+  EXPECT_EQ(RunKicklab(phase2 + " --alpha often"), 2);
+  EXPECT_EQ(RunKicklab(phase2 + " --start-mouth-q nan"), 2);
+  EXPECT_FALSE(std::filesystem::exists(dir + "/p.json"));
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
