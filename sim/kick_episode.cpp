@@ -75,29 +75,44 @@ std::shared_ptr<const WindUpCache> BuildWindUpCache(World& world, const KickSetu
     link.Drive(world, skill.At(c));
     if (world.Step() != StepStatus::kOk) break;
     cache->states.push_back(world.RobotBodyStates(0));
-    std::vector<double> motors(world.Model().joints.size());
-    for (std::size_t j = 0; j < motors.size(); ++j)
-      motors[j] = world.JointVelocityCommand(0, static_cast<int>(j));
-    cache->motor_velocity.push_back(motors);
+    cache->motor_velocity.push_back(world.JointVelocityCommands(0));
     cache->link.push_back(link.State());
   }
   return cache;
 }
 
 namespace {
-// the canonical state of a cache moved onto the placement X_WC (a turn about z and a shift)
-std::vector<BodyState> MoveOnto(const std::vector<BodyState>& states, const Eigen::Vector2d& p,
-                                double heading) {
-  const Eigen::Matrix3d R = Eigen::AngleAxisd(heading, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+// body states turned by R after a shift by -before, then shifted by +after: p' = R (p - before) +
+// after, velocities and orientations turned by R
+std::vector<BodyState> Transformed(const std::vector<BodyState>& states, const Eigen::Matrix3d& R,
+                                   const Eigen::Vector3d& before, const Eigen::Vector3d& after) {
   const Eigen::Quaterniond q_R(R);
   std::vector<BodyState> out = states;
   for (BodyState& b : out) {
-    b.p_W = R * b.p_W + Eigen::Vector3d(p.x(), p.y(), 0);
+    b.p_W = R * (b.p_W - before) + after;
     b.q_WB = q_R * b.q_WB;
     b.v_W = R * b.v_W;
     b.w_W = R * b.w_W;
   }
   return out;
+}
+
+Eigen::Matrix3d TurnAboutZ(double heading) {
+  return Eigen::AngleAxisd(heading, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+}
+
+// the canonical state of a cache moved onto the placement X_WC (a turn about z and a shift)
+std::vector<BodyState> MoveOnto(const std::vector<BodyState>& states, const Eigen::Vector2d& p,
+                                double heading) {
+  return Transformed(states, TurnAboutZ(heading), Eigen::Vector3d::Zero(),
+                     Eigen::Vector3d(p.x(), p.y(), 0));
+}
+
+// the inverse: states at the placement (p, heading) expressed in that placement's frame
+std::vector<BodyState> MoveFrom(const std::vector<BodyState>& states, const Eigen::Vector2d& p,
+                                double heading) {
+  return Transformed(states, TurnAboutZ(heading).transpose(), Eigen::Vector3d(p.x(), p.y(), 0),
+                     Eigen::Vector3d::Zero());
 }
 
 // a shape's farthest point from its centre
@@ -134,8 +149,6 @@ std::shared_ptr<const GoalieSettleCache> BuildGoalieSettleCache(World& world,
   goalie.Place(world, ball, 1);
   // states are kept in the placement frame, so MoveOnto puts them onto any placement
   const Eigen::Vector2d p = goalie.Position();
-  const Eigen::Matrix3d R =
-      Eigen::AngleAxisd(goalie.Heading(), Eigen::Vector3d::UnitZ()).toRotationMatrix();
   const Eigen::Vector3d t(p.x(), p.y(), 0);
   const auto& model = world.Model();
   auto grow_reach = [&] {
@@ -154,15 +167,8 @@ std::shared_ptr<const GoalieSettleCache> BuildGoalieSettleCache(World& world,
     ++cache->settle_cycles;
     grow_reach();
   }
-  for (BodyState b : world.RobotBodyStates(1)) {
-    b.p_W = R.transpose() * (b.p_W - t);
-    b.q_WB = Eigen::Quaterniond(R.transpose()) * b.q_WB;
-    b.v_W = R.transpose() * b.v_W;
-    b.w_W = R.transpose() * b.w_W;
-    cache->states.push_back(b);
-  }
-  for (std::size_t j = 0; j < model.joints.size(); ++j)
-    cache->motor_velocity.push_back(world.JointVelocityCommand(1, static_cast<int>(j)));
+  cache->states = MoveFrom(world.RobotBodyStates(1), p, goalie.Heading());
+  cache->motor_velocity = world.JointVelocityCommands(1);
   cache->link = goalie.LinkState();
   return cache;
 }

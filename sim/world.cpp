@@ -368,6 +368,8 @@ void World::SetJointVelocity(int r, int j, double v) {
 
 double World::JointVelocityCommand(int r, int j) const { return ode_->motor_vel[r][j]; }
 
+std::vector<double> World::JointVelocityCommands(int r) const { return ode_->motor_vel[r]; }
+
 double World::JointAngle(int r, int j) const { return dJointGetHingeAngle(ode_->joints[r][j]); }
 
 std::vector<double> World::JointAngles(int r) const {

@@ -70,6 +70,7 @@ class World {
   // next command; a command for a joint at or beyond a stop is ignored (0.7.2+); nonzero wakes it
   void SetJointVelocity(int robot, int joint, double velocity_rad_s);
   double JointVelocityCommand(int robot, int joint) const;
+  std::vector<double> JointVelocityCommands(int robot) const;  // every joint's, in joint order
   double JointAngle(int robot, int joint) const;  // rad, ODE hinge angle of child vs parent
   std::vector<double> JointAngles(int robot) const;
   Eigen::Isometry3d BodyPose(int robot, int body) const;  // X_WB, B at the body's centre of mass
