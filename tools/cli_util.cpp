@@ -47,4 +47,13 @@ void RequireWritableFolder(const std::string& flag, const std::string& path) {
     throw robot_models::InputError(flag + ": '" + path + "': expected a file in an existing, "
                                    "writable folder");
 }
+void AddKickFlags(CLI::App* cmd, KickFlags& f) {
+  cmd->add_option("--skill", f.skill, "ut | fast | FILE.skl (default ut)");
+  cmd->add_option("--radius", f.radius, "m behind the ball along the kick (default 0.202)");
+  cmd->add_option("--offset", f.offset, "m to the side of the ball (default 0.053)");
+  cmd->add_option("--angle", f.angle, "kick direction in rad, 0 = +x (default 0)");
+  cmd->add_option("--ball", f.ball, "ball position X,Y in m (default 0,0)");
+  cmd->add_option("--goalie", f.goalie, "none | standing | diving (default none)");
+}
+
 }  // namespace tools

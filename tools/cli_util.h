@@ -1,7 +1,10 @@
 #pragma once
-// Small helpers shared by the subcommands: strict parsing of "X,Y" lists and finite numbers.
+// Small helpers shared by the subcommands: strict parsing of "X,Y" lists and finite numbers, and
+// the flags of one kick that `kick` and `render kick` share.
 #include <string>
 #include <vector>
+
+#include <CLI/CLI.hpp>
 
 namespace tools {
 
@@ -9,6 +12,15 @@ namespace tools {
 std::vector<double> ParseNumberList(const std::string& flag, const std::string& text, int count);
 // InputError naming the flag unless v is finite (CLI11 accepts "nan" and "inf" as doubles)
 double RequireFinite(const std::string& flag, double v);
+
+// one kick of a skill from a stand: --skill, --radius, --offset, --angle, --ball, --goalie
+struct KickFlags {
+  std::string skill = "ut";
+  double radius = 0.202, offset = 0.053, angle = 0.0;  // the paper's stand (Table II)
+  std::string ball = "0,0";
+  std::string goalie = "none";
+};
+void AddKickFlags(CLI::App* cmd, KickFlags& flags);
 
 }  // namespace tools
 

@@ -11,17 +11,13 @@
 namespace tools {
 namespace {
 
-struct KickOptions {
-  std::string skill = "ut";
-  double radius = 0.202, offset = 0.053, angle = 0.0;
-  std::string ball = "0,0";
+struct KickOptions : KickFlags {
   int trials = 10;
   std::uint64_t seed = 1;
   int jobs = 0;
   bool json = false;
   bool no_noise = false;
   bool cached = false;
-  std::string goalie = "none";
 };
 
 void Run(const KickOptions& o) {
@@ -70,15 +66,10 @@ void Run(const KickOptions& o) {
 void AddKickCommand(CLI::App& app) {
   auto o = std::make_shared<KickOptions>();
   auto* cmd = app.add_subcommand("kick", "run N kicks from a stand position and print statistics");
-  cmd->add_option("--skill", o->skill, "ut | fast | FILE.skl (default ut)");
-  cmd->add_option("--radius", o->radius, "m behind the ball along the kick (default 0.202)");
-  cmd->add_option("--offset", o->offset, "m to the side of the ball (default 0.053)");
-  cmd->add_option("--angle", o->angle, "kick direction in rad, 0 = +x (default 0)");
-  cmd->add_option("--ball", o->ball, "ball position X,Y in m (default 0,0)");
+  AddKickFlags(cmd, *o);
   cmd->add_option("--trials", o->trials, "number of kicks (default 10)")->check(CLI::Range(1, 1000000));
   cmd->add_option("--seed", o->seed, "seed of the placement noise (default 1)");
   cmd->add_option("--jobs", o->jobs, "worker processes (default: all cores)")->check(CLI::Range(0, 1024));
-  cmd->add_option("--goalie", o->goalie, "none | standing | diving (default none)");
   cmd->add_flag("--no-noise", o->no_noise, "place exactly, without the kick-start tolerance");
   cmd->add_flag("--cached-wind-up", o->cached, "replay the striker's wind-up from a cache (as phase2 does)");
   cmd->add_flag("--json", o->json, "print one JSON object");

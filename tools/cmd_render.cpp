@@ -44,11 +44,7 @@ std::string Fixed(double v, int decimals) {
 
 // ---------------------------------------------------------------------------------------- kick
 
-struct KickRenderOptions {
-  double radius = 0.202, offset = 0.053, angle = 0.0;
-  std::string ball = "0,0";
-  std::string skill = "ut";
-  std::string goalie = "none";
+struct KickRenderOptions : KickFlags {
   std::uint64_t seed = 1;
   std::string camera = "side";
   int width = 640, height = 480;
@@ -344,12 +340,7 @@ void AddRenderCommand(CLI::App& app) {
 
   auto k = std::make_shared<KickRenderOptions>();
   auto* kick = cmd->add_subcommand("kick", "run one recorded kick and draw it (and optional frames)");
-  kick->add_option("--radius", k->radius, "m behind the ball along the kick (default 0.202)");
-  kick->add_option("--offset", k->offset, "m to the side of the ball (default 0.053)");
-  kick->add_option("--angle", k->angle, "kick direction in rad, 0 = +x (default 0)");
-  kick->add_option("--ball", k->ball, "ball position X,Y in m (default 0,0)");
-  kick->add_option("--skill", k->skill, "ut | fast | FILE.skl (default ut)");
-  kick->add_option("--goalie", k->goalie, "none | standing | diving (default none)");
+  AddKickFlags(kick, *k);
   kick->add_option("--seed", k->seed, "seed of the placement noise, as `kicklab kick` trial 0 (default 1)");
   kick->add_option("--camera", k->camera, "side | behind | top | goal (default side)");
   AddSize(kick, k->width, k->height);
