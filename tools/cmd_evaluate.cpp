@@ -10,6 +10,7 @@
 #include "learning/kick_actions.h"
 #include "robot_models/input_error.h"
 #include "sim/kick_batch.h"
+#include "tools/angle_bound.h"
 #include "tools/cli_util.h"
 #include "tools/commands.h"
 #include "tools/policy_file.h"
@@ -26,6 +27,8 @@ struct EvaluateOptions {
   int set_kicks = 10;
   int test_kicks = 100;
   int max_kicks = 10;
+  int angle_bound_kicks = 0;  // > 0: also the best fixed angle's single-kick rate (angle_bound.h)
+  int bound_stride = 4;       // every 4th action: 2° apart
   std::uint64_t seed = 1;
   int jobs = 0;
   std::string out = "report.json";
@@ -152,7 +155,7 @@ void Run(const EvaluateOptions& o) {
     int test_kicks = 0;
     for (const auto& c : learned) test_kicks += c.kicks;
     const auto centre = grid.Centre(block);
-    entries.push_back({{"x", p.x}, {"y", p.y}, {"block", block},
+    nlohmann::json entry = {{"x", p.x}, {"y", p.y}, {"block", block},
                        {"block_centre", {centre.x(), centre.y()}},
                        {"successful_parameter_sets", successful},
                        {"learned_success_rate", rate(learned)},
@@ -162,7 +165,16 @@ void Run(const EvaluateOptions& o) {
                        {"parameter_set_kicks_total", set_kick_count},
                        {"paper", {{"successful_parameter_sets", p.paper_successful_sets},
                                   {"success_rate", p.paper_success_rate},
-                                  {"handcoded_success_rate", p.paper_handcoded_rate}}}});
+                                  {"handcoded_success_rate", p.paper_handcoded_rate}}}};
+    if (o.angle_bound_kicks > 0) {
+      const AngleBound bound = BestFixedAngle(ctx, policy.stand, grid, block, o.angle_bound_kicks,
+                                              o.bound_stride, Seed(o.seed + 3, pi, 0, 0), o.jobs);
+      entry["best_angle_success_rate"] = bound.best_rate;
+      entry["best_angle_rad"] = bound.best_angle_rad;
+      entry["best_angle_candidates"] = bound.angles;
+      entry["best_angle_kicks_total"] = bound.kicks_total;
+    }
+    entries.push_back(entry);
     if (!o.quiet) {
       const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
       std::fprintf(stderr, "evaluate: point %zu/%zu (%.1f, %.0f): sets %d, learned %.1f %%, "
@@ -176,6 +188,8 @@ void Run(const EvaluateOptions& o) {
   config["set_kicks"] = o.set_kicks;
   config["test_kicks"] = o.test_kicks;
   config["max_kicks"] = o.max_kicks;
+  config["angle_bound_kicks"] = o.angle_bound_kicks;
+  config["bound_stride"] = o.bound_stride;
   const nlohmann::json payload = {{"goalie", sim::GoalieModeName(ctx_opts.goalie)},
                                   {"rates_unit", "percent"},
                                   {"points", entries}};
@@ -184,18 +198,28 @@ void Run(const EvaluateOptions& o) {
   std::ostringstream md;
   md << "# Table III in kicklab (goalie: " << sim::GoalieModeName(ctx_opts.goalie) << ")\n\n"
      << "Made by `" << CommandLine() << "`. Rates in percent; kicklab's learned and hand-coded rates "
-     << "over " << o.test_kicks << " kicks from random ball positions in the block.\n\n"
-     << "| X | Y | sets (paper) | sets (kicklab) | learned % (paper) | learned % (kicklab) | "
-        "hand-coded % (paper) | hand-coded % (kicklab) |\n|---|---|---|---|---|---|---|---|\n";
+     << "over " << o.test_kicks << " kicks from random ball positions in the block.";
+  const bool bound = o.angle_bound_kicks > 0;
+  if (bound)
+    md << " Best fixed angle: the best single-kick rate of any one angle (angles "
+       << o.bound_stride * learning::kActionStep * 180 / M_PI << "° apart, aimed within 1 m of the "
+       << "mouth, " << o.angle_bound_kicks << " kicks each), the ceiling on a block's first kick.";
+  md << "\n\n| X | Y | sets (paper) | sets (kicklab) | learned % (paper) | learned % (kicklab) | "
+        "hand-coded % (paper) | hand-coded % (kicklab) |"
+     << (bound ? " best fixed angle % (kicklab) |\n" : "\n")
+     << "|---|---|---|---|---|---|---|---|" << (bound ? "---|\n" : "\n");
   md.setf(std::ios::fixed);
   md.precision(1);
-  for (const auto& e : entries)
+  for (const auto& e : entries) {
     md << "| " << e["x"].get<double>() << " | " << e["y"].get<double>() << " | "
        << e["paper"]["successful_parameter_sets"].get<int>() << " | "
        << e["successful_parameter_sets"].get<int>() << " | "
        << e["paper"]["success_rate"].get<double>() << " | " << e["learned_success_rate"].get<double>()
        << " | " << e["paper"]["handcoded_success_rate"].get<double>() << " | "
-       << e["handcoded_success_rate"].get<double>() << " |\n";
+       << e["handcoded_success_rate"].get<double>() << " |";
+    if (bound) md << " " << e["best_angle_success_rate"].get<double>() << " |";
+    md << "\n";
+  }
   const std::string md_path = o.out.substr(0, o.out.rfind(".json")) + ".md";
   learning::WriteFileAtomically(md_path, md.str());
   std::printf("%s", md.str().c_str());
@@ -213,6 +237,11 @@ void AddEvaluateCommand(CLI::App& app) {
   cmd->add_option("--set-kicks", o->set_kicks, "test kicks per parameter set (default 10)")->check(CLI::Range(1, 1000));
   cmd->add_option("--test-kicks", o->test_kicks, "kicks for the success rates (default 100)")->check(CLI::Range(1, 100000));
   cmd->add_option("--max-kicks", o->max_kicks, "kicks per chain (default 10)")->check(CLI::Range(1, 100));
+  cmd->add_option("--angle-bound", o->angle_bound_kicks,
+                  "also kick every candidate angle K times and report the best fixed angle's rate "
+                  "(default 0: off)")->check(CLI::Range(0, 10000));
+  cmd->add_option("--bound-stride", o->bound_stride,
+                  "with --angle-bound, every S-th action (default 4: 2 degrees apart)")->check(CLI::Range(1, 90));
   cmd->add_option("--seed", o->seed, "seed (default 1)");
   cmd->add_option("--jobs", o->jobs, "worker processes (default: all cores)")->check(CLI::Range(0, 1024));
   cmd->add_option("--out", o->out, "report table (default report.json; report.md beside it)");

@@ -1,0 +1,125 @@
+// `kicklab evaluate --table3`, run as a user would, on the golden policy: the report's JSON contract
+// (the fields outside checks read), report.md beside it, the optional best-fixed-angle ceiling, the
+// same payload for any --jobs, and bad input that exits 2 and writes nothing.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kPolicy = std::string(KICKLAB_TEST_DATA) + "/golden/policy.json";
+// one Table III point, one test kick per parameter set and a handful of chains: seconds, not minutes
+const std::string kSmall = "evaluate --table3 --policy " + kPolicy +
+                           " --points 12,0 --set-kicks 1 --test-kicks 4 --max-kicks 2 --seed 5 --quiet";
+
+std::string Slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+class EvaluateCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    std::string tmpl = (fs::temp_directory_path() / "kicklab_evaluate_XXXXXX").string();
+    ASSERT_NE(mkdtemp(tmpl.data()), nullptr);
+    dir_ = tmpl;
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  int Kicklab(const std::string& args, std::string* err = nullptr) {
+    const fs::path e = dir_ / "stderr.txt";
+    const std::string cmd = std::string(KICKLAB_BINARY) + " " + args + " >/dev/null 2>" + e.string();
+    const int raw = std::system(cmd.c_str());
+    if (err) *err = Slurp(e);
+    fs::remove(e);
+    return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  }
+  nlohmann::json Payload(const std::string& name) {
+    return nlohmann::json::parse(Slurp(P(name))).at("payload");
+  }
+  std::string P(const std::string& name) const { return (dir_ / name).string(); }
+
+  fs::path dir_;
+};
+
+TEST_F(EvaluateCli, ReportHoldsTheTable3ContractAndItsMarkdown) {
+  std::string err;
+  ASSERT_EQ(Kicklab(kSmall + " --jobs 2 --out " + P("report.json"), &err), 0) << err;
+  const auto payload = Payload("report.json");
+  EXPECT_EQ(payload.at("goalie"), "standing");  // the policy's goalie by default
+  ASSERT_EQ(payload.at("points").size(), 1u);
+  const auto& e = payload.at("points")[0];
+  EXPECT_EQ(e.at("x").get<double>(), 12.0);
+  EXPECT_EQ(e.at("y").get<double>(), 0.0);
+  EXPECT_EQ(e.at("kicks").get<int>(), 4);
+  const int sets = e.at("successful_parameter_sets").get<int>();
+  EXPECT_GE(sets, 0);
+  EXPECT_LE(sets, 361);
+  for (const char* k : {"learned_success_rate", "handcoded_success_rate"}) {
+    const double r = e.at(k).get<double>();
+    EXPECT_GE(r, 0) << k;
+    EXPECT_LE(r, 100) << k;
+    EXPECT_DOUBLE_EQ(r / 25, std::round(r / 25)) << k;  // a share of 4 chains
+  }
+  EXPECT_FALSE(e.contains("best_angle_success_rate"));  // off unless asked for
+  const std::string md = Slurp(P("report.md"));
+  EXPECT_NE(md.find("| X | Y | sets (paper) | sets (kicklab) |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 12.0 | 0.0 | 69 |"), std::string::npos) << md;  // the paper's 69 sets
+  EXPECT_EQ(md.find("best fixed angle"), std::string::npos);
+}
+
+TEST_F(EvaluateCli, AngleBoundReportsTheBestFixedAngleAndIsTheSameForAnyJobs) {
+  const std::string args = kSmall + " --angle-bound 2 --bound-stride 8";
+  std::string err;
+  ASSERT_EQ(Kicklab(args + " --jobs 2 --out " + P("two.json"), &err), 0) << err;
+  ASSERT_EQ(Kicklab(args + " --jobs 1 --out " + P("one.json"), &err), 0) << err;
+  const auto two = Payload("two.json");
+  EXPECT_EQ(two, Payload("one.json"));
+
+  const auto& e = two.at("points")[0];
+  // from the block centre (12.25, 0.33), 2.75 m out: rays meeting the goal line within 2.05 m of
+  // its centre lie between atan(-2.38/2.75) and atan(1.72/2.75), 4 degrees apart
+  const int candidates = e.at("best_angle_candidates").get<int>();
+  EXPECT_GE(candidates, 17);
+  EXPECT_LE(candidates, 19);
+  EXPECT_EQ(e.at("best_angle_kicks_total").get<int>(), 2 * candidates);
+  const double angle = e.at("best_angle_rad").get<double>();
+  EXPECT_GE(angle, std::atan(-2.38 / 2.75) - 0.01);
+  EXPECT_LE(angle, std::atan(1.72 / 2.75) + 0.01);
+  // against the standing goalie from 2.75 m some angle scores at least once in two kicks
+  const double rate = e.at("best_angle_success_rate").get<double>();
+  EXPECT_TRUE(rate == 50 || rate == 100) << rate;
+  EXPECT_NE(Slurp(P("two.md")).find("best fixed angle % (kicklab) |"), std::string::npos);
+}
+
+TEST_F(EvaluateCli, BadInputExitsTwoAndWritesNothing) {
+  const std::string out = " --out " + P("bad.json");
+  std::string err;
+  EXPECT_EQ(Kicklab(kSmall + " --angle-bound -1" + out), 2);
+  EXPECT_EQ(Kicklab(kSmall + " --angle-bound 2 --bound-stride 0" + out), 2);
+  EXPECT_EQ(Kicklab(kSmall + " --goalie keeper" + out), 2);
+  EXPECT_EQ(Kicklab("evaluate --table3 --policy " + kPolicy + " --points 5,5 --quiet" + out, &err), 2);
+  EXPECT_NE(err.find("--points"), std::string::npos) << err;
+  EXPECT_EQ(Kicklab("evaluate --policy " + kPolicy + " --quiet" + out, &err), 2);  // no protocol
+  EXPECT_NE(err.find("--table3"), std::string::npos) << err;
+
+  const std::string text = Slurp(kPolicy);
+  std::ofstream(P("truncated.json")) << text.substr(0, text.size() / 2);
+  EXPECT_EQ(Kicklab("evaluate --table3 --policy " + P("truncated.json") + " --quiet" + out, &err), 2);
+  EXPECT_NE(err.find("truncated.json"), std::string::npos) << err;
+  EXPECT_FALSE(fs::exists(P("bad.json")));
+  EXPECT_FALSE(fs::exists(P("bad.md")));
+}
+
+}  // namespace

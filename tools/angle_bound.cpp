@@ -1,0 +1,58 @@
+#include "tools/angle_bound.h"
+
+#include <cmath>
+#include <cstdlib>
+
+#include "learning/kick_actions.h"
+#include "learning/rng.h"
+
+namespace tools {
+
+std::vector<int> BoundCandidates(const learning::FieldGrid& grid, int block, int stride,
+                                 double half_width_m) {
+  const Eigen::Vector2d c = grid.Centre(block);
+  const double goal_x = grid.Length() / 2;
+  std::vector<int> actions;
+  for (int a = learning::kStraightAction % stride; a < learning::kNumActions; a += stride) {
+    const double angle = learning::AngleOfAction(a);
+    if (std::cos(angle) <= 1e-9) continue;  // parallel to the goal line
+    const double y_at_line = c.y() + (goal_x - c.x()) * std::tan(angle);
+    if (std::abs(y_at_line) <= half_width_m) actions.push_back(a);
+  }
+  return actions;
+}
+
+AngleBound BestFixedAngle(sim::KickContext& ctx, const Stand& stand, const learning::FieldGrid& grid,
+                          int block, int kicks, int stride, std::uint64_t seed, int jobs) {
+  // the mouth (2.1 m wide) plus 1 m beyond each post: the goalie's dive covers up to ~1 m
+  const std::vector<int> actions = BoundCandidates(grid, block, stride, 1.05 + 1.0);
+  std::vector<sim::KickScenario> scenarios;
+  for (int a : actions)
+    for (int k = 0; k < kicks; ++k) {
+      learning::Rng rng(learning::Rng::ForStream(seed, (static_cast<std::uint64_t>(a) << 20) ^ k).NextU64());
+      const auto ball = grid.UniformPointIn(block, rng);
+      scenarios.push_back(ScenarioFor(stand, ball.x(), ball.y(), learning::AngleOfAction(a),
+                                      rng.NextU64()));
+    }
+  const auto outcomes = sim::RunKicks(ctx, scenarios, jobs);
+  AngleBound bound;
+  bound.angles = static_cast<int>(actions.size());
+  bound.kicks_total = static_cast<int>(outcomes.size());
+  int best_goals = -1, best_action = learning::kStraightAction;
+  for (std::size_t i = 0; i < actions.size(); ++i) {
+    int goals = 0;
+    for (int k = 0; k < kicks; ++k)
+      if (ToLite(outcomes[i * kicks + k]).terminal == learning::KickTerminal::kGoal) ++goals;
+    const int a = actions[i];
+    const bool nearer_zero = std::abs(a - learning::kStraightAction) <
+                             std::abs(best_action - learning::kStraightAction);
+    if (goals > best_goals || (goals == best_goals && nearer_zero)) best_goals = goals, best_action = a;
+  }
+  if (best_goals >= 0) {
+    bound.best_rate = 100.0 * best_goals / kicks;
+    bound.best_angle_rad = learning::AngleOfAction(best_action);
+  }
+  return bound;
+}
+
+}  // namespace tools

@@ -1,0 +1,30 @@
+#pragma once
+// The best any single fixed kick angle does from a block: the ceiling on a tabular policy's first
+// kick there, since the MDP gives a block one angle for every ball position inside it. evaluate
+// --angle-bound reports it beside the learned rate, so a shortfall can be told apart as learning
+// (learned below the ceiling) or physics (the ceiling itself is low).
+#include <cstdint>
+#include <vector>
+
+#include "learning/field_grid.h"
+#include "sim/kick_batch.h"
+#include "tools/scoring.h"
+
+namespace tools {
+
+struct AngleBound {
+  double best_rate = 0;      // percent of single kicks that scored with the best angle
+  double best_angle_rad = 0;
+  int angles = 0;            // candidate angles kicked
+  int kicks_total = 0;
+};
+
+// candidates: every `stride`-th action whose ray from the block centre meets the goal line
+// (x = half_length) within `half_width_m` of the goal's centre; `kicks` single kicks each from
+// uniform ball positions in the block, seeded per (angle, kick); ties keep the angle nearer 0
+std::vector<int> BoundCandidates(const learning::FieldGrid& grid, int block, int stride,
+                                 double half_width_m);
+AngleBound BestFixedAngle(sim::KickContext& ctx, const Stand& stand, const learning::FieldGrid& grid,
+                          int block, int kicks, int stride, std::uint64_t seed, int jobs);
+
+}  // namespace tools
