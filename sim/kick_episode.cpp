@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "learning/rng.h"
+#include "robot_models/input_error.h"
 #include "sim/agent_link.h"
 
 namespace sim {
@@ -71,6 +72,7 @@ std::shared_ptr<const WindUpCache> BuildWindUpCache(World& world, const KickSetu
   world.PlaceRobot(0, 0, 0, 0, torso_z_m);
   AgentLink link(world.Model(), 0, setup.latency_cycles);
   const SkillPlayer& skill = *setup.skill;
+  const std::int64_t freezes = world.SelfCollisionFreezes();
   for (int c = 0; c < skill.TotalCycles(); ++c) {
     link.Drive(world, skill.At(c));
     if (world.Step() != StepStatus::kOk) break;
@@ -78,6 +80,11 @@ std::shared_ptr<const WindUpCache> BuildWindUpCache(World& world, const KickSetu
     cache->motor_velocity.push_back(world.JointVelocityCommands(0));
     cache->link.push_back(link.State());
   }
+  // the cache replays body states only, not the referee's freeze timers
+  if (world.SelfCollisionFreezes() != freezes)
+    throw robot_models::InputError("wind-up cache: the skill trips SimSpark's self-collision rule "
+                                   "(joints frozen during its wind-up), which a cached wind-up "
+                                   "cannot replay; run it without the cache (--exact-wind-up)");
   return cache;
 }
 
@@ -159,6 +166,7 @@ std::shared_ptr<const GoalieSettleCache> BuildGoalieSettleCache(World& world,
       }
   };
   grow_reach();
+  const std::int64_t freezes = world.SelfCollisionFreezes();
   while (!goalie.Settled()) {
     if (cache->settle_cycles > 1000 || goalie.Dived())
       throw std::logic_error("goalie settle cache: the goalie did not settle");
@@ -167,6 +175,8 @@ std::shared_ptr<const GoalieSettleCache> BuildGoalieSettleCache(World& world,
     ++cache->settle_cycles;
     grow_reach();
   }
+  if (world.SelfCollisionFreezes() != freezes)
+    throw std::logic_error("goalie settle cache: the pre-stance tripped the self-collision rule");
   cache->states = MoveFrom(world.RobotBodyStates(1), p, goalie.Heading());
   cache->motor_velocity = world.JointVelocityCommands(1);
   cache->link = goalie.LinkState();

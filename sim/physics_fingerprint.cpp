@@ -45,6 +45,10 @@ std::string PhysicsFingerprint(const KickContext& ctx) {
   f.Add("physics.contacts", p.max_contacts_per_pair);
   f.Add("physics.auto_disable", p.auto_disable);
   f.Add("physics.goal_rule", static_cast<int>(p.goal_rule));
+  f.Add("physics.self_collision", p.self_collision.enabled);
+  f.Add("physics.self_collision", p.self_collision.tolerance_m);
+  f.Add("physics.self_collision", p.self_collision.frozen_cycles);
+  f.Add("physics.self_collision", p.self_collision.thaw_cycles);
   for (SurfaceKind k : {SurfaceKind::kGround, SurfaceKind::kRobot, SurfaceKind::kBall,
                         SurfaceKind::kStatic})
     AddSurface(f, k);

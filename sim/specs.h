@@ -33,6 +33,14 @@ struct BallSpec {
 enum class GoalRule { kCentreOverLine, kWholeBallOverLine };
 
 // §4, §5 stepping and contacts
+// SimSpark 0.7.2+'s self-collision rule (sim/self_collision.h; naosoccersim.rb)
+struct SelfCollisionSpec {
+  bool enabled = true;        // FoulOnSelfCollisions
+  double tolerance_m = 0.04;  // SelfCollisionsTolerance
+  int frozen_cycles = 50;     // SelfCollisionJointFrozenTime 1.0 s
+  int thaw_cycles = 100;      // SelfCollisionJointThawTime 2.0 s: immune after thawing
+};
+
 struct PhysicsSpec {
   double step_s = 0.02;           // one dWorldStep per 20 ms agent cycle (main.cpp)
   double gravity_z = -9.81;
@@ -44,6 +52,7 @@ struct PhysicsSpec {
   double body_linear_drag = 0.01;   // every robot body's DragController, N·s/m
   double body_angular_drag = 0.01;  // N·m·s
   GoalRule goal_rule = GoalRule::kCentreOverLine;
+  SelfCollisionSpec self_collision;
 };
 
 }  // namespace sim

@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "sim/contact_surfaces.h"
+#include "sim/self_collision.h"
 
 namespace sim {
 namespace {
@@ -98,6 +99,9 @@ struct World::Ode {
   std::vector<dJointFeedback> feedback_pool;
   std::vector<FeedbackRecord> feedback_used;
   std::vector<char> ball_touched;  // [robot], last step
+  std::unique_ptr<SelfCollisionRule> self_collision;
+  std::vector<std::vector<std::int64_t>> freeze_cycle;  // [robot][joint], SelfCollisionRule
+  std::int64_t self_collision_freezes = 0;
   int contact_count = 0;
   int max_contacts = 4;
   const World* owner = nullptr;
@@ -239,6 +243,9 @@ World::World(std::shared_ptr<const robot_models::RobotModel> model, const FieldS
   o.robot_enabled.assign(num_robots_, 1);
   o.torso_prev_v.assign(num_robots_, Eigen::Vector3d::Zero());
   o.ball_touched.assign(num_robots_, 0);
+  o.self_collision = std::make_unique<SelfCollisionRule>(*model_, physics_.self_collision);
+  o.freeze_cycle.assign(num_robots_, std::vector<std::int64_t>(model_->joints.size(),
+                                                               SelfCollisionRule::kNever));
   for (int r = 0; r < num_robots_; ++r) {
     o.robot_spaces[r] = dSimpleSpaceCreate(o.space);
     for (std::size_t b = 0; b < bodies.size(); ++b) {
@@ -353,6 +360,8 @@ void World::PlaceRobot(int r, double x, double y, double heading, double torso_z
     ode_->motor_vel[r][j] = 0;
     dJointSetHingeParam(ode_->joints[r][j], dParamVel, 0.0);
   }
+  // a placement comes before play: nothing stays frozen (the server unfreezes in paused modes)
+  std::fill(ode_->freeze_cycle[r].begin(), ode_->freeze_cycle[r].end(), SelfCollisionRule::kNever);
 }
 
 void World::SetJointVelocity(int r, int j, double v) {
@@ -360,6 +369,8 @@ void World::SetJointVelocity(int r, int j, double v) {
   const double angle = JointAngle(r, j);
   // 0.7.2+ hinge effector: ignore new commands while the joint is at or beyond a stop
   if (angle <= joint.lower_rad || angle >= joint.upper_rad) return;
+  // a joint frozen by the self-collision rule takes every command as 0
+  if (ode_->self_collision->Frozen(ode_->freeze_cycle[r][j], cycle_)) v = 0.0;
   v = std::clamp(v, -joint.max_speed_rad_s, joint.max_speed_rad_s);
   ode_->motor_vel[r][j] = v;
   dJointSetHingeParam(ode_->joints[r][j], dParamVel, v);
@@ -480,6 +491,9 @@ StepStatus World::Step() {
     bool any = false;
     for (dBodyID id : o.bodies[r]) any = any || dBodyIsEnabled(id);
     if (any) o.robot_enabled[r] = 1;
+    // the referee's self-collision check, on the poses this step produced; a robot with every
+    // body asleep has not moved since it was last checked
+    if (any) o.self_collision_freezes += o.self_collision->Apply(BodyPoses(r), cycle_, o.freeze_cycle[r]);
   }
   const Eigen::Vector3d pb = BallPosition();
   bool finite = pb.allFinite() && pb.norm() < 1e3;
@@ -488,6 +502,12 @@ StepStatus World::Step() {
     finite = pt.allFinite() && pt.norm() < 1e3;
   }
   return finite ? StepStatus::kOk : StepStatus::kNumericalTrouble;
+}
+
+std::int64_t World::SelfCollisionFreezes() const { return ode_->self_collision_freezes; }
+
+bool World::JointFrozen(int r, int j) const {
+  return ode_->self_collision->Frozen(ode_->freeze_cycle[r][j], cycle_);
 }
 
 bool World::BallTouchedRobot(int r) const { return ode_->ball_touched[r] != 0; }
@@ -503,6 +523,7 @@ WorldSnapshot World::Save() const {
                             ode_->motor_vel[r].end());
   }
   s.robot_enabled = ode_->robot_enabled;
+  for (const auto& f : ode_->freeze_cycle) s.freeze_cycle.insert(s.freeze_cycle.end(), f.begin(), f.end());
   s.time_s = time_s_;
   s.cycle = cycle_;
   return s;
@@ -522,6 +543,9 @@ void World::Restore(const WorldSnapshot& s) {
     ode_->torso_prev_v[r] = ToEigen(dBodyGetLinearVel(ode_->bodies[r][0]));
   }
   ode_->robot_enabled = s.robot_enabled;
+  std::size_t f = 0;
+  for (auto& joints : ode_->freeze_cycle)
+    for (auto& c : joints) c = s.freeze_cycle.at(f++);
   time_s_ = s.time_s;
   cycle_ = s.cycle;
 }

@@ -30,6 +30,7 @@ struct WorldSnapshot {
   std::vector<BodyState> bodies;      // ball, then every robot's bodies in model order
   std::vector<double> motor_velocity; // every robot's hinge targets, rad/s
   std::vector<char> robot_enabled;
+  std::vector<std::int64_t> freeze_cycle;  // every robot's joints: self-collision freeze cycle
   double time_s = 0;
   std::int64_t cycle = 0;
 };
@@ -67,7 +68,8 @@ class World {
   // (counter-clockwise from world +x), every joint at zero, all velocities and motor targets zero
   void PlaceRobot(int robot, double x, double y, double heading_rad, double torso_z = 0.4);
   // hinge effector: target velocity in rad/s, clamped to the joint's max speed; persists until the
-  // next command; a command for a joint at or beyond a stop is ignored (0.7.2+); nonzero wakes it
+  // next command; a command for a joint at or beyond a stop is ignored (0.7.2+); a joint frozen by
+  // the self-collision rule (sim/self_collision.h) takes it as 0; nonzero wakes it
   void SetJointVelocity(int robot, int joint, double velocity_rad_s);
   double JointVelocityCommand(int robot, int joint) const;
   std::vector<double> JointVelocityCommands(int robot) const;  // every joint's, in joint order
@@ -94,6 +96,10 @@ class World {
 
   // contacts of the last step between the ball and a robot, and the number of contact joints
   bool BallTouchedRobot(int robot) const;
+  // joints the self-collision rule has frozen since this world was built (restores do not reset
+  // it), and whether a joint is frozen now
+  std::int64_t SelfCollisionFreezes() const;
+  bool JointFrozen(int robot, int joint) const;
   int LastContactCount() const;
 
   WorldSnapshot Save() const;
