@@ -5,7 +5,9 @@
 #   bash scripts/table3.sh [OUT]        (default out/table3)
 # Environment: EPISODES (phase-2 episodes per goalie, default 15000), STAND (a phase-1 table; by
 # default `kicklab phase1` is run into OUT/kick_stand.json), GOALIES (default "diving standing"),
-# KICKLAB (the binary, default build/tools/kicklab).
+# KICKLAB (the binary, default build/tools/kicklab), ANGLE_BOUND (K > 0: evaluate also reports the
+# best single fixed angle's one-kick rate over K kicks per candidate angle, `evaluate --angle-bound`;
+# default 0, off: K = 40 adds about 3 minutes per goalie).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 K=${KICKLAB:-build/tools/kicklab}
@@ -21,7 +23,8 @@ for g in ${GOALIES:-diving standing}; do
   "$K" phase2 --stand "$STAND" --blocks table3 --episodes "$EPISODES" --goalie "$g" \
     --alpha visits --start-mouth-q 110.5 --quiet --out "$OUT/policy_$g.json"
   t1=$(date +%s)
-  "$K" evaluate --policy "$OUT/policy_$g.json" --table3 --quiet --out "$OUT/report_$g.json" > /dev/null
+  "$K" evaluate --policy "$OUT/policy_$g.json" --table3 --angle-bound "${ANGLE_BOUND:-0}" --quiet \
+    --out "$OUT/report_$g.json" > /dev/null
   t2=$(date +%s)
   echo "table3 ($g goalie): phase2 $((t1 - t0)) s, evaluate $((t2 - t1)) s; $OUT/report_$g.md"
 done

@@ -26,32 +26,40 @@ AngleBound BestFixedAngle(sim::KickContext& ctx, const Stand& stand, const learn
                           int block, int kicks, int stride, std::uint64_t seed, int jobs) {
   // the mouth (2.1 m wide) plus 1 m beyond each post: the goalie's dive covers up to ~1 m
   const std::vector<int> actions = BoundCandidates(grid, block, stride, 1.05 + 1.0);
-  std::vector<sim::KickScenario> scenarios;
-  for (int a : actions)
-    for (int k = 0; k < kicks; ++k) {
-      learning::Rng rng(learning::Rng::ForStream(seed, (static_cast<std::uint64_t>(a) << 20) ^ k).NextU64());
-      const auto ball = grid.UniformPointIn(block, rng);
-      scenarios.push_back(ScenarioFor(stand, ball.x(), ball.y(), learning::AngleOfAction(a),
-                                      rng.NextU64()));
-    }
-  const auto outcomes = sim::RunKicks(ctx, scenarios, jobs);
+  // `kicks` single kicks of each action in `of`, the k-th of round `round` seeded by (round, a, k)
+  auto goals_of = [&](const std::vector<int>& of, std::uint64_t round) {
+    std::vector<sim::KickScenario> scenarios;
+    for (int a : of)
+      for (int k = 0; k < kicks; ++k) {
+        const std::uint64_t stream = (round << 40) ^ (static_cast<std::uint64_t>(a) << 20) ^ k;
+        learning::Rng rng(learning::Rng::ForStream(seed, stream).NextU64());
+        const auto ball = grid.UniformPointIn(block, rng);
+        scenarios.push_back(ScenarioFor(stand, ball.x(), ball.y(), learning::AngleOfAction(a),
+                                        rng.NextU64()));
+      }
+    const auto outcomes = sim::RunKicks(ctx, scenarios, jobs);
+    std::vector<int> goals(of.size(), 0);
+    for (std::size_t i = 0; i < outcomes.size(); ++i)
+      if (ToLite(outcomes[i]).terminal == learning::KickTerminal::kGoal) ++goals[i / kicks];
+    return goals;
+  };
+  const std::vector<int> goals = goals_of(actions, 0);
   AngleBound bound;
   bound.angles = static_cast<int>(actions.size());
-  bound.kicks_total = static_cast<int>(outcomes.size());
+  bound.kicks_total = bound.angles * kicks;
   int best_goals = -1, best_action = learning::kStraightAction;
   for (std::size_t i = 0; i < actions.size(); ++i) {
-    int goals = 0;
-    for (int k = 0; k < kicks; ++k)
-      if (ToLite(outcomes[i * kicks + k]).terminal == learning::KickTerminal::kGoal) ++goals;
     const int a = actions[i];
     const bool nearer_zero = std::abs(a - learning::kStraightAction) <
                              std::abs(best_action - learning::kStraightAction);
-    if (goals > best_goals || (goals == best_goals && nearer_zero)) best_goals = goals, best_action = a;
+    if (goals[i] > best_goals || (goals[i] == best_goals && nearer_zero))
+      best_goals = goals[i], best_action = a;
   }
-  if (best_goals >= 0) {
-    bound.best_rate = 100.0 * best_goals / kicks;
-    bound.best_angle_rad = learning::AngleOfAction(best_action);
-  }
+  if (best_goals < 0) return bound;  // no candidate angle reaches the goal line
+  bound.best_rate = 100.0 * best_goals / kicks;
+  bound.best_angle_rad = learning::AngleOfAction(best_action);
+  bound.fresh_rate = 100.0 * goals_of({best_action}, 1)[0] / kicks;
+  bound.kicks_total += kicks;
   return bound;
 }
 

@@ -15,13 +15,17 @@ namespace tools {
 struct AngleBound {
   double best_rate = 0;      // percent of single kicks that scored with the best angle
   double best_angle_rad = 0;
+  // the best angle again over as many fresh kicks: the best of many noisy rates is biased up, this
+  // one is not (and, being one angle's rate, is at most the true ceiling)
+  double fresh_rate = 0;
   int angles = 0;            // candidate angles kicked
-  int kicks_total = 0;
+  int kicks_total = 0;       // including the fresh kicks
 };
 
 // candidates: every `stride`-th action whose ray from the block centre meets the goal line
 // (x = half_length) within `half_width_m` of the goal's centre; `kicks` single kicks each from
-// uniform ball positions in the block, seeded per (angle, kick); ties keep the angle nearer 0
+// uniform ball positions in the block, seeded per (angle, kick); ties keep the angle nearer 0; then
+// `kicks` fresh kicks with the best angle
 std::vector<int> BoundCandidates(const learning::FieldGrid& grid, int block, int stride,
                                  double half_width_m);
 AngleBound BestFixedAngle(sim::KickContext& ctx, const Stand& stand, const learning::FieldGrid& grid,

@@ -171,6 +171,7 @@ void Run(const EvaluateOptions& o) {
                                               o.bound_stride, Seed(o.seed + 3, pi, 0, 0), o.jobs);
       entry["best_angle_success_rate"] = bound.best_rate;
       entry["best_angle_rad"] = bound.best_angle_rad;
+      entry["best_angle_fresh_success_rate"] = bound.fresh_rate;
       entry["best_angle_candidates"] = bound.angles;
       entry["best_angle_kicks_total"] = bound.kicks_total;
     }
@@ -203,11 +204,12 @@ void Run(const EvaluateOptions& o) {
   if (bound)
     md << " Best fixed angle: the best single-kick rate of any one angle (angles "
        << o.bound_stride * learning::kActionStep * 180 / M_PI << "° apart, aimed within 1 m of the "
-       << "mouth, " << o.angle_bound_kicks << " kicks each), the ceiling on a block's first kick.";
+       << "mouth, " << o.angle_bound_kicks << " kicks each), the ceiling on a block's first kick; "
+       << "fresh: that angle over as many new kicks (the best of many noisy rates reads high).";
   md << "\n\n| X | Y | sets (paper) | sets (kicklab) | learned % (paper) | learned % (kicklab) | "
         "hand-coded % (paper) | hand-coded % (kicklab) |"
-     << (bound ? " best fixed angle % (kicklab) |\n" : "\n")
-     << "|---|---|---|---|---|---|---|---|" << (bound ? "---|\n" : "\n");
+     << (bound ? " best fixed angle % (kicklab) | fresh % (kicklab) |\n" : "\n")
+     << "|---|---|---|---|---|---|---|---|" << (bound ? "---|---|\n" : "\n");
   md.setf(std::ios::fixed);
   md.precision(1);
   for (const auto& e : entries) {
@@ -217,7 +219,9 @@ void Run(const EvaluateOptions& o) {
        << e["paper"]["success_rate"].get<double>() << " | " << e["learned_success_rate"].get<double>()
        << " | " << e["paper"]["handcoded_success_rate"].get<double>() << " | "
        << e["handcoded_success_rate"].get<double>() << " |";
-    if (bound) md << " " << e["best_angle_success_rate"].get<double>() << " |";
+    if (bound)
+      md << " " << e["best_angle_success_rate"].get<double>() << " | "
+         << e["best_angle_fresh_success_rate"].get<double>() << " |";
     md << "\n";
   }
   const std::string md_path = o.out.substr(0, o.out.rfind(".json")) + ".md";

@@ -93,14 +93,17 @@ TEST_F(EvaluateCli, AngleBoundReportsTheBestFixedAngleAndIsTheSameForAnyJobs) {
   const int candidates = e.at("best_angle_candidates").get<int>();
   EXPECT_GE(candidates, 17);
   EXPECT_LE(candidates, 19);
-  EXPECT_EQ(e.at("best_angle_kicks_total").get<int>(), 2 * candidates);
+  EXPECT_EQ(e.at("best_angle_kicks_total").get<int>(), 2 * candidates + 2);  // + 2 fresh kicks
   const double angle = e.at("best_angle_rad").get<double>();
   EXPECT_GE(angle, std::atan(-2.38 / 2.75) - 0.01);
   EXPECT_LE(angle, std::atan(1.72 / 2.75) + 0.01);
   // against the standing goalie from 2.75 m some angle scores at least once in two kicks
   const double rate = e.at("best_angle_success_rate").get<double>();
   EXPECT_TRUE(rate == 50 || rate == 100) << rate;
-  EXPECT_NE(Slurp(P("two.md")).find("best fixed angle % (kicklab) |"), std::string::npos);
+  const double fresh = e.at("best_angle_fresh_success_rate").get<double>();
+  EXPECT_TRUE(fresh == 0 || fresh == 50 || fresh == 100) << fresh;
+  EXPECT_NE(Slurp(P("two.md")).find("best fixed angle % (kicklab) | fresh % (kicklab) |"),
+            std::string::npos);
 }
 
 TEST_F(EvaluateCli, BadInputExitsTwoAndWritesNothing) {
