@@ -10,6 +10,7 @@
 #include "learning/kick_actions.h"
 #include "robot_models/input_error.h"
 #include "sim/kick_batch.h"
+#include "sim/physics_fingerprint.h"
 #include "tools/angle_bound.h"
 #include "tools/cli_util.h"
 #include "tools/commands.h"
@@ -91,6 +92,12 @@ void Run(const EvaluateOptions& o) {
   ctx_opts.wind_up_cache = !o.exact;
   ctx_opts.goalie = sim::ParseGoalieMode(o.goalie.empty() ? policy.goalie : o.goalie);
   sim::KickContext ctx(ctx_opts);
+  const std::string fingerprint = sim::PhysicsFingerprint(ctx);
+  if (fingerprint != policy.header.physics_fingerprint)
+    std::fprintf(stderr, "evaluate: note: %s was learned under physics fingerprint %s, this run is "
+                 "%s (another goalie, cache setting or physics; `kicklab regress` shows the "
+                 "drift)\n", o.policy.c_str(), policy.header.physics_fingerprint.c_str(),
+                 fingerprint.c_str());
   const learning::FieldGrid grid;
 
   std::vector<TablePoint> points;

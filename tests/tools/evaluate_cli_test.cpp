@@ -56,6 +56,7 @@ class EvaluateCli : public ::testing::Test {
 TEST_F(EvaluateCli, ReportHoldsTheTable3ContractAndItsMarkdown) {
   std::string err;
   ASSERT_EQ(Kicklab(kSmall + " --jobs 2 --out " + P("report.json"), &err), 0) << err;
+  EXPECT_EQ(err.find("fingerprint"), std::string::npos) << err;  // the physics it was learned in
   const auto payload = Payload("report.json");
   EXPECT_EQ(payload.at("goalie"), "standing");  // the policy's goalie by default
   ASSERT_EQ(payload.at("points").size(), 1u);
@@ -77,6 +78,10 @@ TEST_F(EvaluateCli, ReportHoldsTheTable3ContractAndItsMarkdown) {
   EXPECT_NE(md.find("| X | Y | sets (paper) | sets (kicklab) |"), std::string::npos) << md;
   EXPECT_NE(md.find("| 12.0 | 0.0 | 69 |"), std::string::npos) << md;  // the paper's 69 sets
   EXPECT_EQ(md.find("best fixed angle"), std::string::npos);
+  // against another goalie than the one it learned with: evaluated, with a note saying so
+  ASSERT_EQ(Kicklab(kSmall + " --goalie diving --out " + P("diving.json"), &err), 0) << err;
+  EXPECT_NE(err.find("physics fingerprint"), std::string::npos) << err;
+  EXPECT_EQ(Payload("diving.json").at("goalie"), "diving");
 }
 
 TEST_F(EvaluateCli, AngleBoundReportsTheBestFixedAngleAndIsTheSameForAnyJobs) {
