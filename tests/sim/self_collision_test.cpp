@@ -99,6 +99,52 @@ TEST(SelfCollisionRuleTest, FreezesBothLegsForOneSecondThenTwoSecondsImmune) {
   EXPECT_EQ(SelfCollisionRule(model, off).Apply(X, 100, none), 0);
 }
 
+TEST(SelfCollisionRuleTest, AWorldFreezesCrossedLegsAndTheirCommandsReadZero) {
+  // in the air, the legs driven hard into a crossed, twisted pose (found by a random search):
+  // thigh and shank boxes of the two legs run through each other in general orientation
+  auto world = MakeDefaultWorld(1);
+  const auto& m = world->Model();
+  world->PlaceRobot(0, 0, 0, 0, 2.0);
+  const std::vector<std::pair<const char*, double>> targets = {
+      {"llj1", -89}, {"llj2", -19}, {"llj3", 29}, {"llj4", -53}, {"llj5", 58}, {"llj6", -2},
+      {"rlj1", -42}, {"rlj2", 14},  {"rlj3", 68}, {"rlj4", -87}, {"rlj5", -16}, {"rlj6", 21}};
+  int cycles = 0;
+  while (world->SelfCollisionFreezes() == 0 && cycles < 30) {
+    for (const auto& [name, deg] : targets) {
+      const int j = m.FindJoint(name);
+      world->SetJointVelocity(0, j, 50 * (deg * M_PI / 180 - world->JointAngle(0, j)));
+    }
+    world->Step();
+    ++cycles;
+  }
+  ASSERT_GT(world->SelfCollisionFreezes(), 0) << "the crossed legs no longer trip the rule";
+  int frozen_leg = -1;
+  for (const auto& [name, deg] : targets)
+    if (world->JointFrozen(0, m.FindJoint(name))) frozen_leg = m.FindJoint(name);
+  ASSERT_GE(frozen_leg, 0);
+  EXPECT_FALSE(world->JointFrozen(0, m.FindJoint("laj1")));  // arm boxes list no joints
+  // a frozen joint inside its range takes any command as 0; an arm joint does not
+  const int arm = m.FindJoint("laj1");
+  world->SetJointVelocity(0, arm, 1.0);
+  EXPECT_EQ(world->JointVelocityCommand(0, arm), 1.0);
+  const auto& joint = m.joints[frozen_leg];
+  const double angle = world->JointAngle(0, frozen_leg);
+  if (angle > joint.lower_rad && angle < joint.upper_rad) {
+    world->SetJointVelocity(0, frozen_leg, 3.0);
+    EXPECT_EQ(world->JointVelocityCommand(0, frozen_leg), 0.0);
+  }
+  // the freeze is part of the world's state: a snapshot carries it into another world
+  const WorldSnapshot snap = world->Save();
+  auto other = MakeDefaultWorld(1);
+  other->Restore(snap);
+  EXPECT_TRUE(other->JointFrozen(0, frozen_leg));
+  // 50 cycles (1 s) after the freeze it is lifted; a placement lifts it at once
+  for (int c = 0; c < 50; ++c) world->Step();
+  EXPECT_FALSE(world->JointFrozen(0, frozen_leg));
+  other->PlaceRobot(0, 0, 0, 0);
+  EXPECT_FALSE(other->JointFrozen(0, frozen_leg));
+}
+
 TEST(SelfCollisionRuleTest, TheUtKickAndTheDiveNeverTripIt) {
   // measured: the closest pair in both motions overlaps < 0.03 m on some axis, so the wind-up and
   // goalie-settle caches never have freeze timers to replay (they throw if they would)
