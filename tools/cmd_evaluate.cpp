@@ -163,16 +163,16 @@ void Run(const EvaluateOptions& o) {
     for (const auto& c : learned) test_kicks += c.kicks;
     const auto centre = grid.Centre(block);
     nlohmann::json entry = {{"x", p.x}, {"y", p.y}, {"block", block},
-                       {"block_centre", {centre.x(), centre.y()}},
-                       {"successful_parameter_sets", successful},
-                       {"learned_success_rate", rate(learned)},
-                       {"handcoded_success_rate", rate(handcoded)},
-                       {"kicks", o.test_kicks},
-                       {"learned_kicks_total", test_kicks},
-                       {"parameter_set_kicks_total", set_kick_count},
-                       {"paper", {{"successful_parameter_sets", p.paper_successful_sets},
-                                  {"success_rate", p.paper_success_rate},
-                                  {"handcoded_success_rate", p.paper_handcoded_rate}}}};
+                            {"block_centre", {centre.x(), centre.y()}},
+                            {"successful_parameter_sets", successful},
+                            {"learned_success_rate", rate(learned)},
+                            {"handcoded_success_rate", rate(handcoded)},
+                            {"kicks", o.test_kicks},
+                            {"learned_kicks_total", test_kicks},
+                            {"parameter_set_kicks_total", set_kick_count},
+                            {"paper", {{"successful_parameter_sets", p.paper_successful_sets},
+                                       {"success_rate", p.paper_success_rate},
+                                       {"handcoded_success_rate", p.paper_handcoded_rate}}}};
     if (o.angle_bound_kicks > 0) {
       const AngleBound bound = BestFixedAngle(ctx, policy.stand, grid, block, o.angle_bound_kicks,
                                               o.bound_stride, Seed(o.seed + 3, pi, 0, 0), o.jobs);
