@@ -84,7 +84,8 @@ std::shared_ptr<const WindUpCache> BuildWindUpCache(World& world, const KickSetu
   if (world.SelfCollisionFreezes() != freezes)
     throw robot_models::InputError("wind-up cache: the skill trips SimSpark's self-collision rule "
                                    "(joints frozen during its wind-up), which a cached wind-up "
-                                   "cannot replay; run it without the cache (--exact-wind-up)");
+                                   "cannot replay; run it without the cache (--exact-wind-up; for "
+                                   "kicklab kick, without --cached-wind-up)");
   return cache;
 }
 
