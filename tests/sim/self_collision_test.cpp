@@ -6,6 +6,7 @@
 #include <set>
 #include <string>
 
+#include "robot_models/input_error.h"
 #include "sim/dive_trial.h"
 #include "sim/goalie.h"
 #include "sim/kick_batch.h"
@@ -143,6 +144,24 @@ TEST(SelfCollisionRuleTest, AWorldFreezesCrossedLegsAndTheirCommandsReadZero) {
   EXPECT_FALSE(world->JointFrozen(0, frozen_leg));
   other->PlaceRobot(0, 0, 0, 0);
   EXPECT_FALSE(other->JointFrozen(0, frozen_leg));
+}
+
+TEST(SelfCollisionRuleTest, TheWindUpCacheRefusesASkillThatTripsIt) {
+  KickContextOptions o;
+  o.skill = std::string(KICKLAB_TEST_DATA) + "/skills/crossed_legs.skl";
+  o.wind_up_cache = true;
+  try {
+    KickContext ctx{o};
+    FAIL() << "expected the cache to refuse the skill";
+  } catch (const robot_models::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("self-collision"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("--exact-wind-up"), std::string::npos) << e.what();
+  }
+  o.wind_up_cache = false;  // simulated in full, the same skill runs (and freezes its legs)
+  KickContext ctx{o};
+  KickScenario sc;
+  ctx.Run(sc);
+  EXPECT_GT(ctx.GetWorld().SelfCollisionFreezes(), 0);
 }
 
 TEST(SelfCollisionRuleTest, TheUtKickAndTheDiveNeverTripIt) {
