@@ -2,15 +2,14 @@
 // (the fields outside checks read), report.md beside it, the optional best-fixed-angle ceiling, the
 // same payload for any --jobs, and bad input that exits 2 and writes nothing.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 #include <string>
+
+#include "tests/tools/cli_test_fixture.h"
 
 namespace {
 
@@ -21,42 +20,20 @@ const std::string kPolicy = std::string(KICKLAB_TEST_DATA) + "/golden/policy.jso
 const std::string kSmall = "evaluate --table3 --policy " + kPolicy +
                            " --points 12,0 --set-kicks 1 --test-kicks 4 --max-kicks 2 --seed 5 --quiet";
 
-std::string Slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using kicklab_test::CliResult;
+using kicklab_test::Slurp;
 
-class EvaluateCli : public ::testing::Test {
+class EvaluateCli : public kicklab_test::CliTest {
  protected:
-  void SetUp() override {
-    std::string tmpl = (fs::temp_directory_path() / "kicklab_evaluate_XXXXXX").string();
-    ASSERT_NE(mkdtemp(tmpl.data()), nullptr);
-    dir_ = tmpl;
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  int Kicklab(const std::string& args, std::string* err = nullptr) {
-    const fs::path e = dir_ / "stderr.txt";
-    const std::string cmd = std::string(KICKLAB_BINARY) + " " + args + " >/dev/null 2>" + e.string();
-    const int raw = std::system(cmd.c_str());
-    if (err) *err = Slurp(e);
-    fs::remove(e);
-    return WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
-  }
   nlohmann::json Payload(const std::string& name) {
     return nlohmann::json::parse(Slurp(P(name))).at("payload");
   }
-  std::string P(const std::string& name) const { return (dir_ / name).string(); }
-
-  fs::path dir_;
 };
 
 TEST_F(EvaluateCli, ReportHoldsTheTable3ContractAndItsMarkdown) {
-  std::string err;
-  ASSERT_EQ(Kicklab(kSmall + " --jobs 2 --out " + P("report.json"), &err), 0) << err;
-  EXPECT_EQ(err.find("fingerprint"), std::string::npos) << err;  // the physics it was learned in
+  CliResult r = Kicklab(kSmall + " --jobs 2 --out " + P("report.json"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_EQ(r.err.find("fingerprint"), std::string::npos) << r.err;  // the physics it was learned in
   const auto payload = Payload("report.json");
   EXPECT_EQ(payload.at("goalie"), "standing");  // the policy's goalie by default
   ASSERT_EQ(payload.at("points").size(), 1u);
@@ -68,10 +45,10 @@ TEST_F(EvaluateCli, ReportHoldsTheTable3ContractAndItsMarkdown) {
   EXPECT_GE(sets, 0);
   EXPECT_LE(sets, 361);
   for (const char* k : {"learned_success_rate", "handcoded_success_rate"}) {
-    const double r = e.at(k).get<double>();
-    EXPECT_GE(r, 0) << k;
-    EXPECT_LE(r, 100) << k;
-    EXPECT_DOUBLE_EQ(r / 25, std::round(r / 25)) << k;  // a share of 4 chains
+    const double rate = e.at(k).get<double>();
+    EXPECT_GE(rate, 0) << k;
+    EXPECT_LE(rate, 100) << k;
+    EXPECT_DOUBLE_EQ(rate / 25, std::round(rate / 25)) << k;  // a share of 4 chains
   }
   EXPECT_FALSE(e.contains("best_angle_success_rate"));  // off unless asked for
   const std::string md = Slurp(P("report.md"));
@@ -79,16 +56,18 @@ TEST_F(EvaluateCli, ReportHoldsTheTable3ContractAndItsMarkdown) {
   EXPECT_NE(md.find("| 12.0 | 0.0 | 69 |"), std::string::npos) << md;  // the paper's 69 sets
   EXPECT_EQ(md.find("best fixed angle"), std::string::npos);
   // against another goalie than the one it learned with: evaluated, with a note saying so
-  ASSERT_EQ(Kicklab(kSmall + " --goalie diving --out " + P("diving.json"), &err), 0) << err;
-  EXPECT_NE(err.find("physics fingerprint"), std::string::npos) << err;
+  r = Kicklab(kSmall + " --goalie diving --out " + P("diving.json"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.err.find("physics fingerprint"), std::string::npos) << r.err;
   EXPECT_EQ(Payload("diving.json").at("goalie"), "diving");
 }
 
 TEST_F(EvaluateCli, AngleBoundReportsTheBestFixedAngleAndIsTheSameForAnyJobs) {
   const std::string args = kSmall + " --angle-bound 2 --bound-stride 8";
-  std::string err;
-  ASSERT_EQ(Kicklab(args + " --jobs 2 --out " + P("two.json"), &err), 0) << err;
-  ASSERT_EQ(Kicklab(args + " --jobs 1 --out " + P("one.json"), &err), 0) << err;
+  CliResult r = Kicklab(args + " --jobs 2 --out " + P("two.json"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  r = Kicklab(args + " --jobs 1 --out " + P("one.json"));
+  ASSERT_EQ(r.status, 0) << r.err;
   const auto two = Payload("two.json");
   EXPECT_EQ(two, Payload("one.json"));
 
@@ -113,19 +92,21 @@ TEST_F(EvaluateCli, AngleBoundReportsTheBestFixedAngleAndIsTheSameForAnyJobs) {
 
 TEST_F(EvaluateCli, BadInputExitsTwoAndWritesNothing) {
   const std::string out = " --out " + P("bad.json");
-  std::string err;
-  EXPECT_EQ(Kicklab(kSmall + " --angle-bound -1" + out), 2);
-  EXPECT_EQ(Kicklab(kSmall + " --angle-bound 2 --bound-stride 0" + out), 2);
-  EXPECT_EQ(Kicklab(kSmall + " --goalie keeper" + out), 2);
-  EXPECT_EQ(Kicklab("evaluate --table3 --policy " + kPolicy + " --points 5,5 --quiet" + out, &err), 2);
-  EXPECT_NE(err.find("--points"), std::string::npos) << err;
-  EXPECT_EQ(Kicklab("evaluate --policy " + kPolicy + " --quiet" + out, &err), 2);  // no protocol
-  EXPECT_NE(err.find("--table3"), std::string::npos) << err;
+  EXPECT_EQ(Kicklab(kSmall + " --angle-bound -1" + out).status, 2);
+  EXPECT_EQ(Kicklab(kSmall + " --angle-bound 2 --bound-stride 0" + out).status, 2);
+  EXPECT_EQ(Kicklab(kSmall + " --goalie keeper" + out).status, 2);
+  CliResult r = Kicklab("evaluate --table3 --policy " + kPolicy + " --points 5,5 --quiet" + out);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--points"), std::string::npos) << r.err;
+  r = Kicklab("evaluate --policy " + kPolicy + " --quiet" + out);  // no protocol
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("--table3"), std::string::npos) << r.err;
 
   const std::string text = Slurp(kPolicy);
   std::ofstream(P("truncated.json")) << text.substr(0, text.size() / 2);
-  EXPECT_EQ(Kicklab("evaluate --table3 --policy " + P("truncated.json") + " --quiet" + out, &err), 2);
-  EXPECT_NE(err.find("truncated.json"), std::string::npos) << err;
+  r = Kicklab("evaluate --table3 --policy " + P("truncated.json") + " --quiet" + out);
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.err.find("truncated.json"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(P("bad.json")));
   EXPECT_FALSE(fs::exists(P("bad.md")));
 }
