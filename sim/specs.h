@@ -32,8 +32,7 @@ struct BallSpec {
 // goal rule variants (§2): SimSpark fires at the ball centre crossing the line
 enum class GoalRule { kCentreOverLine, kWholeBallOverLine };
 
-// §4, §5 stepping and contacts
-// SimSpark 0.7.2+'s self-collision rule (sim/self_collision.h; naosoccersim.rb)
+// §9 SimSpark 0.7.2+'s self-collision rule (sim/self_collision.h; naosoccersim.rb)
 struct SelfCollisionSpec {
   bool enabled = true;        // FoulOnSelfCollisions
   double tolerance_m = 0.04;  // SelfCollisionsTolerance
@@ -41,6 +40,7 @@ struct SelfCollisionSpec {
   int thaw_cycles = 100;      // SelfCollisionJointThawTime 2.0 s: immune after thawing
 };
 
+// §4, §5 stepping and contacts
 struct PhysicsSpec {
   double step_s = 0.02;           // one dWorldStep per 20 ms agent cycle (main.cpp)
   double gravity_z = -9.81;
