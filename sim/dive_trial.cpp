@@ -80,6 +80,13 @@ DiveTrialResult RunDiveTrial(World& world, int robot, const GoalieSkills& skills
   world.PlaceRobot(robot, options.x_m, options.y_m, options.heading_rad, options.torso_z_m);
   AgentLink link(world.Model(), robot, options.latency_cycles);
   for (int c = 0;; ++c) {
+    if (options.record) {
+      out.body_poses.push_back(world.BodyPoses(robot));
+      Eigen::Isometry3d X_WBall = Eigen::Isometry3d::Identity();
+      X_WBall.linear() = world.BallOrientation().toRotationMatrix();
+      X_WBall.translation() = world.BallPosition();
+      out.ball_poses.push_back(X_WBall);
+    }
     if (c >= start) {
       // the state the agent reads at cycle c, i.e. after c steps
       DiveSample s;

@@ -3,7 +3,7 @@
 // with all joints zero, 2 cycles of zero velocity, the 50-cycle pre-stance, then the dive under the
 // UT PD law with SimSpark's one-cycle command latency. t = 0 is the cycle whose joint readings
 // compute the first dive command.
-#include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <string>
 #include <vector>
 
@@ -22,6 +22,7 @@ struct DiveTrialOptions {
   int latency_cycles = 1;          // 1: SimSpark, a command acts one cycle late; 0: at once
   double below_height_m = 0.25;    // the "torso down" threshold
   std::vector<double> reach_times_s = {0.2, 0.4, 0.6, 0.8, 1.0};
+  bool record = false;             // keep every cycle's body and ball poses (monitor logs)
 };
 
 struct DiveSample {
@@ -36,6 +37,10 @@ struct DiveTrialResult {
   Eigen::Vector3d torso_start_W = Eigen::Vector3d::Zero();  // at t = 0
   Eigen::Vector3d torso_final_W = Eigen::Vector3d::Zero();
   std::vector<DiveSample> samples;  // one per cycle from t = 0
+  // with options.record: the state after c steps for every cycle c from the placement (c = 0), so
+  // entry c is at t = (c - first dive cycle) * step; the robot's bodies in model order, and the ball
+  std::vector<std::vector<Eigen::Isometry3d>> body_poses;
+  std::vector<Eigen::Isometry3d> ball_poses;
   StepStatus status = StepStatus::kOk;
 };
 

@@ -268,6 +268,7 @@ KickOutcome RunKickEpisode(World& world, const KickSetup& setup, const KickScena
     if (world.TorsoPosition(0).z() < sc.fall_height_m) out.fell = true;
     if (sc.record) {
       out.ball_path.push_back(p);
+      out.ball_orientation.push_back(world.BallOrientation());
       out.foot_path.push_back(world.BodyPose(0, foot_body).translation());
       out.striker_poses.push_back(world.BodyPoses(0));
       if (goalie) out.goalie_poses.push_back(world.BodyPoses(1));

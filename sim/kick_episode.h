@@ -56,6 +56,7 @@ struct KickOutcome {
   StandPose stand;              // where the striker was placed (with the error)
   // with KickScenario::record
   std::vector<Eigen::Vector3d> ball_path;   // per cycle
+  std::vector<Eigen::Quaterniond> ball_orientation;  // per cycle (monitor logs show the spin)
   std::vector<Eigen::Vector3d> foot_path;   // kicking foot centre per cycle
   std::vector<std::vector<Eigen::Isometry3d>> striker_poses, goalie_poses;  // per cycle
 };

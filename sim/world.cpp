@@ -327,6 +327,10 @@ void World::PlaceBall(const Eigen::Vector3d& p, const Eigen::Vector3d& v) {
 }
 
 Eigen::Vector3d World::BallPosition() const { return ToEigen(dBodyGetPosition(ode_->ball)); }
+Eigen::Quaterniond World::BallOrientation() const {
+  const dReal* q = dBodyGetQuaternion(ode_->ball);
+  return Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
+}
 Eigen::Vector3d World::BallVelocity() const { return ToEigen(dBodyGetLinearVel(ode_->ball)); }
 Eigen::Vector3d World::BallAngularVelocity() const {
   return ToEigen(dBodyGetAngularVel(ode_->ball));

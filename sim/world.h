@@ -60,6 +60,7 @@ class World {
   // trainer (ball (pos ..)(vel ..)): teleport, set linear velocity, zero spin, wake
   void PlaceBall(const Eigen::Vector3d& p_W, const Eigen::Vector3d& v_W = Eigen::Vector3d::Zero());
   Eigen::Vector3d BallPosition() const;
+  Eigen::Quaterniond BallOrientation() const;  // the ball body's rotation (it spins as it rolls)
   Eigen::Vector3d BallVelocity() const;
   Eigen::Vector3d BallAngularVelocity() const;
   BallZone BallZoneNow() const;
