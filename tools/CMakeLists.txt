@@ -7,7 +7,7 @@ if(NOT SOURCES)
   return()
 endif()
 add_executable(kicklab ${SOURCES})
-target_link_libraries(kicklab PRIVATE kicklab_sim kicklab_learning kicklab_render nlohmann_json::nlohmann_json
+target_link_libraries(kicklab PRIVATE kicklab_sim kicklab_learning kicklab_render kicklab_monitor nlohmann_json::nlohmann_json
   ${CMAKE_DL_LIBS})
 # osmesa_lazy.cpp defines the GL entry points the renderer uses, so --as-needed drops libOSMesa (and
 # the libLLVM it loads) from the binary's needed libraries; it is dlopened when something renders

@@ -14,6 +14,7 @@
 #include "tools/angle_bound.h"
 #include "tools/cli_util.h"
 #include "tools/commands.h"
+#include "tools/monitor_log_cli.h"
 #include "tools/policy_file.h"
 #include "tools/table_util.h"
 
@@ -35,6 +36,8 @@ struct EvaluateOptions {
   std::string out = "report.json";
   bool exact = false;
   bool quiet = false;
+  LogFlags log;                // --log-chains: a monitor log of a few learned chains
+  int log_chains_per_point = 1;
 };
 
 std::uint64_t Seed(std::uint64_t seed, std::uint64_t a, std::uint64_t b, std::uint64_t c) {
@@ -86,12 +89,15 @@ double GoalieY(sim::KickContext& ctx, double bx, double by) {
 void Run(const EvaluateOptions& o) {
   if (!o.table3) throw robot_models::InputError("evaluate: expected --table3 (the only protocol)");
   RequireWritableFolder("--out", o.out);
+  const int log_stride = CheckLogFlags(o.log, "--log-chains", sim::PhysicsSpec{}.step_s);
   const Policy policy = ReadPolicy(o.policy);
   sim::KickContextOptions ctx_opts;
   ctx_opts.skill = policy.stand.skill;
   ctx_opts.wind_up_cache = !o.exact;
   ctx_opts.goalie = sim::ParseGoalieMode(o.goalie.empty() ? policy.goalie : o.goalie);
   sim::KickContext ctx(ctx_opts);
+  std::unique_ptr<ChainLog> chain_log;
+  if (!o.log.path.empty()) chain_log = std::make_unique<ChainLog>(ctx, o.log, log_stride);
   const std::string fingerprint = sim::PhysicsFingerprint(ctx);
   if (fingerprint != policy.header.physics_fingerprint)
     std::fprintf(stderr, "evaluate: note: %s was learned under physics fingerprint %s, this run is "
@@ -147,10 +153,16 @@ void Run(const EvaluateOptions& o) {
       starts.push_back(Chain{ball.x(), ball.y()});
     }
     std::vector<Chain> learned = starts, handcoded = starts;
-    RunChains(ctx, policy.stand, learned, [&](double x, double y) {
+    const AimFn learned_aim = [&](double x, double y) {
       const int b = grid.BlockOf(x, y);
       return learning::AngleOfAction(b < 0 ? learning::kStraightAction : policy.table.GreedyAction(b));
-    }, o.max_kicks, Seed(o.seed + 2, pi, 0, 0), o.jobs);
+    };
+    const std::uint64_t chain_seed = Seed(o.seed + 2, pi, 0, 0);
+    RunChains(ctx, policy.stand, learned, learned_aim, o.max_kicks, chain_seed, o.jobs);
+    // the first chains again, recorded (RunChains's seeds; without the cache the same kicks)
+    for (int i = 0; chain_log && i < std::min<int>(o.log_chains_per_point, starts.size()); ++i)
+      chain_log->AddChain(policy.stand, starts[i].x, starts[i].y, learned_aim, o.max_kicks,
+                          [&](int kick) { return Seed(chain_seed, i, kick, 7); });
     RunChains(ctx, policy.stand, handcoded, [&](double x, double y) {
       return learning::HandCodedKick(x, y, GoalieY(ctx, x, y)).angle;
     }, o.max_kicks, Seed(o.seed + 2, pi, 0, 0), o.jobs);
@@ -231,6 +243,7 @@ void Run(const EvaluateOptions& o) {
          << e["best_angle_fresh_success_rate"].get<double>() << " |";
     md << "\n";
   }
+  if (chain_log) chain_log->Write();
   const std::string md_path = o.out.substr(0, o.out.rfind(".json")) + ".md";
   learning::WriteFileAtomically(md_path, md.str());
   std::printf("%s", md.str().c_str());
@@ -258,6 +271,9 @@ void AddEvaluateCommand(CLI::App& app) {
   cmd->add_option("--out", o->out, "report table (default report.json; report.md beside it)");
   cmd->add_flag("--exact-wind-up", o->exact, "simulate every kick's wind-up instead of replaying the cached one");
   cmd->add_flag("--quiet", o->quiet, "no progress lines");
+  AddLogFlags(cmd, o->log, "--log-chains", "write the first learned chains of every point");
+  cmd->add_option("--log-chains-per-point", o->log_chains_per_point,
+                  "with --log-chains, chains per point (default 1)")->check(CLI::Range(1, 100000));
   cmd->callback([o] { Run(*o); });
 }
 

@@ -9,6 +9,7 @@
 #include "sim/dive_trial.h"
 #include "sim/scenarios.h"
 #include "tools/commands.h"
+#include "tools/monitor_log_cli.h"
 
 namespace tools {
 namespace {
@@ -17,6 +18,7 @@ struct GoalieOptions {
   std::string dive;
   std::string csv;
   bool json = false;
+  LogFlags log;
 };
 
 // rcssserver3d 0.7.3, goalie-dive.md "What it did"
@@ -32,6 +34,8 @@ void Run(const GoalieOptions& o) {
   } else {
     throw robot_models::InputError("--dive: '" + o.dive + "': expected left or right");
   }
+  const int log_stride = CheckLogFlags(o.log, "--log", sim::PhysicsSpec{}.step_s);
+  opts.record = !o.log.path.empty();
   auto world = sim::MakeDefaultWorld(1);
   const sim::GoalieSkills skills = sim::LoadGoalieSkills(world->Model());
   const sim::DiveTrialResult r = sim::RunDiveTrial(*world, 0, skills, opts);
@@ -40,6 +44,7 @@ void Run(const GoalieOptions& o) {
     ExitStatus() = 1;
   }
   if (!o.csv.empty()) learning::WriteFileAtomically(o.csv, sim::DiveCsv(r));
+  if (!o.log.path.empty()) LogDive(*world, r, o.log, log_stride);
   if (o.json) {
     // the field order of the contract: the torso time, then the reaches
     nlohmann::ordered_json j;
@@ -76,6 +81,7 @@ void AddGoalieCommand(CLI::App& app) {
   cmd->add_option("--dive", o->dive, "left (the goalie's +y) | right")->required();
   cmd->add_option("--csv", o->csv, "write one row per cycle: t_s, torso x y z, reach");
   cmd->add_flag("--json", o->json, "print one JSON object");
+  AddLogFlags(cmd, o->log, "--log", "write the dive, from the placement,");
   cmd->callback([o] { Run(*o); });
 }
 

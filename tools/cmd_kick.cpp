@@ -1,4 +1,5 @@
 // kicklab kick: N kicks of one skill from one stand, with the placement noise, as statistics.
+#include <algorithm>
 #include <cstdio>
 
 #include "learning/rng.h"
@@ -7,6 +8,7 @@
 #include "sim/kick_stats.h"
 #include "tools/cli_util.h"
 #include "tools/commands.h"
+#include "tools/monitor_log_cli.h"
 
 namespace tools {
 namespace {
@@ -18,9 +20,12 @@ struct KickOptions : KickFlags {
   bool json = false;
   bool no_noise = false;
   bool cached = false;
+  LogFlags log;
+  int log_trials = 0;  // 0: every trial
 };
 
 void Run(const KickOptions& o) {
+  const int log_stride = CheckLogFlags(o.log, "--log", sim::PhysicsSpec{}.step_s);
   sim::KickContextOptions ctx_opts;
   ctx_opts.skill = o.skill;
   ctx_opts.goalie = sim::ParseGoalieMode(o.goalie);
@@ -40,6 +45,11 @@ void Run(const KickOptions& o) {
   }
   const auto outcomes = sim::RunKicks(ctx, scenarios, o.jobs);
   const sim::KickStats stats = sim::SummarizeKicks(outcomes);
+  if (!o.log.path.empty()) {
+    const int n = o.log_trials > 0 ? std::min(o.log_trials, o.trials) : o.trials;
+    LogKicks(ctx, std::vector<sim::KickScenario>(scenarios.begin(), scenarios.begin() + n), o.log,
+             log_stride);
+  }
   if (o.json) {
     std::printf("%s\n", sim::KickStatsJson(stats).dump().c_str());
     return;
@@ -73,6 +83,9 @@ void AddKickCommand(CLI::App& app) {
   cmd->add_flag("--no-noise", o->no_noise, "place exactly, without the kick-start tolerance");
   cmd->add_flag("--cached-wind-up", o->cached, "replay the striker's wind-up from a cache (as phase2 does)");
   cmd->add_flag("--json", o->json, "print one JSON object");
+  AddLogFlags(cmd, o->log, "--log", "write the trials, one after another,");
+  cmd->add_option("--log-trials", o->log_trials, "with --log, only the first N trials (default: all)")
+      ->check(CLI::Range(1, 1000000));
   cmd->callback([o] { Run(*o); });
 }
 
