@@ -19,7 +19,10 @@ struct SExp {
   std::string Text() const {  // canonical: atoms joined by single spaces
     if (!is_list) return atom;
     std::string s = "(";
-    for (std::size_t i = 0; i < items.size(); ++i) s += (i ? " " : "") + items[i].Text();
+    for (std::size_t i = 0; i < items.size(); ++i) {
+      if (i) s += ' ';
+      s += items[i].Text();
+    }
     return s + ")";
   }
 };

@@ -5,6 +5,8 @@
 
 #include <filesystem>
 
+#include <nlohmann/json.hpp>
+
 #include "monitor/monitor_log.h"
 #include "tests/monitor/monitor_log_reader.h"
 #include "tests/tools/cli_test_fixture.h"
@@ -78,11 +80,17 @@ TEST_F(MonitorLogCli, GoalieDiveLog) {
 
 TEST_F(MonitorLogCli, EvaluateLogsLearnedChains) {
   const std::string policy = std::string(KICKLAB_TEST_DATA) + "/golden/policy.json";
-  CliResult r = Kicklab("evaluate --table3 --policy " + policy +
-                        " --points 12,0 --set-kicks 1 --test-kicks 2 --max-kicks 2 --seed 5 --quiet"
-                        " --jobs 1 --out " + P("report.json") + " --log-chains " + P("chains.log.gz") +
+  const std::string run = "evaluate --table3 --policy " + policy +
+                          " --points 12,0 --set-kicks 1 --test-kicks 2 --max-kicks 2 --seed 5 --quiet"
+                          " --jobs 1 --out ";
+  CliResult r = Kicklab(run + P("report.json") + " --log-chains " + P("chains.log.gz") +
                         " --log-chains-per-point 2 --log-step 0.1");
   ASSERT_EQ(r.status, 0) << r.err;
+  // logging changes nothing in the evaluation
+  CliResult plain = Kicklab(run + P("plain.json"));
+  ASSERT_EQ(plain.status, 0) << plain.err;
+  EXPECT_EQ(nlohmann::json::parse(kicklab_test::Slurp(P("report.json"))).at("payload"),
+            nlohmann::json::parse(kicklab_test::Slurp(P("plain.json"))).at("payload"));
   const auto lines = Log("chains.log.gz");
   ASSERT_GT(lines.size(), 10u);
   int full = 0;
