@@ -8,6 +8,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
 #include <unistd.h>
 
@@ -248,8 +249,29 @@ TEST(MonitorLog, PosesReadBackAreTheWorldsWithinTheChangeRule) {
     double worst = 0;
     for (std::size_t li = 0; li < lines.size(); ++li) {
       if (lines[li].full) tree_line = li;
+      const auto before = current;
       std::size_t t = 0;
       monitor_test::Track(lines[tree_line].nodes, lines[li].nodes, current, t);
+      if (!lines[li].full) {
+        // a diff resends exactly the matrices that moved more than 0.005 since last sent
+        int printed = 0, moved = 0;
+        std::function<void(const std::vector<Node>&)> count = [&](const std::vector<Node>& ns) {
+          for (const Node& n : ns) {
+            printed += n.has_matrix ? 1 : 0;
+            count(n.children);
+          }
+        };
+        count(lines[li].nodes);
+        for (std::size_t i = 0; i < current.size(); ++i) {
+          double d = 0;
+          for (int e = 0; e < 16; ++e) d = std::max(d, std::abs(current[i][e] - before[i][e]));
+          if (d > 0) {
+            ++moved;
+            EXPECT_GT(d, 0.005 - 5e-5) << "line " << li + 1 << " transform " << i;
+          }
+        }
+        EXPECT_EQ(printed, moved) << "line " << li + 1;
+      }
       const double time = std::stod(lines[li].Predicate("time")[0]);
       const int c = static_cast<int>(std::lround(time / 0.02)) - 1;
       ASSERT_GE(c, 0);
@@ -273,8 +295,8 @@ TEST(MonitorLog, PosesReadBackAreTheWorldsWithinTheChangeRule) {
       }
       ASSERT_EQ(ti, current.size());
     }
-    // float printing adds ~1e-6 at most near the centre (|x| < 16 m)
-    EXPECT_LE(worst, 0.005 + 2e-6) << "stride " << stride;
+    // 6 significant digits round values near |x| = 14.5 (the goalie) to 5e-5
+    EXPECT_LE(worst, 0.005 + 5e-5) << "stride " << stride;
     std::printf("stride %d: %zu lines, largest matrix entry error %.6f\n", stride, lines.size(), worst);
   }
 }
