@@ -1,8 +1,9 @@
 #pragma once
 // The scene graph rcssserver3d 0.7.3's monitor sends for the soccer field with Nao type-4 robots,
-// as its logs show it (tests/data/reference/simspark_monitor_*): two lights, the field and sky meshes, both goals,
-// the four outer walls, the landmark transforms, the ball, then each robot as one top-level
-// transform holding one transform per body with the server's mesh names and materials.
+// as its logs show it (tests/data/reference/simspark_monitor_*): two lights, the field and sky
+// meshes, both goals, the four outer walls, the landmark transforms, the ball, then each robot as
+// one top-level transform holding one transform per body with the server's mesh names and
+// materials.
 //
 // Frames: a robot body's transform is the server's body frame, at the body centre with SimSpark's
 // axes (x = the robot's right, y = forward), so X_W_server = X_WB · Rz(−90°) for kicklab's body
