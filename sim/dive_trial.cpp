@@ -80,6 +80,15 @@ DiveTrialResult RunDiveTrial(World& world, int robot, const GoalieSkills& skills
   world.PlaceRobot(robot, options.x_m, options.y_m, options.heading_rad, options.torso_z_m);
   AgentLink link(world.Model(), robot, options.latency_cycles);
   for (int c = 0;; ++c) {
+    if (options.trace_cycles_before >= 0 && c >= start - options.trace_cycles_before) {
+      TraceFrame f;
+      f.t_s = c * dt;
+      f.t_rel_s = (c - start) * dt;
+      f.X_WB = world.BodyPoses(robot);
+      f.ball_p_W = world.BallPosition();
+      f.ball_q_WB = world.BallOrientation();
+      out.trace.push_back(f);
+    }
     if (c >= start) {
       // the state the agent reads at cycle c, i.e. after c steps
       DiveSample s;

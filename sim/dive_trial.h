@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "sim/goalie.h"
+#include "sim/server_trace.h"
 #include "sim/skill.h"
 #include "sim/world.h"
 
@@ -22,6 +23,7 @@ struct DiveTrialOptions {
   int latency_cycles = 1;          // 1: SimSpark, a command acts one cycle late; 0: at once
   double below_height_m = 0.25;    // the "torso down" threshold
   std::vector<double> reach_times_s = {0.2, 0.4, 0.6, 0.8, 1.0};
+  int trace_cycles_before = -1;    // >= 0: keep every body's pose from this many cycles before t = 0
 };
 
 struct DiveSample {
@@ -36,6 +38,7 @@ struct DiveTrialResult {
   Eigen::Vector3d torso_start_W = Eigen::Vector3d::Zero();  // at t = 0
   Eigen::Vector3d torso_final_W = Eigen::Vector3d::Zero();
   std::vector<DiveSample> samples;  // one per cycle from t = 0
+  std::vector<TraceFrame> trace;    // with options.trace_cycles_before, one per cycle
   StepStatus status = StepStatus::kOk;
 };
 

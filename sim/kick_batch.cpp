@@ -65,6 +65,9 @@ std::string EncodeOutcome(const KickOutcome& o) {
   Put(&s, o.stand.p_W.x());
   Put(&s, o.stand.p_W.y());
   Put(&s, o.stand.heading_rad);
+  Put(&s, static_cast<char>(o.ball_moved));
+  Put(&s, o.ball_moved_s);
+  for (int i = 0; i < 3; ++i) Put(&s, o.launch_velocity_W[i]);
   return s;
 }
 
@@ -88,6 +91,9 @@ KickOutcome DecodeOutcome(const std::string& s) {
   o.stand.p_W.x() = Get<double>(s, &at);
   o.stand.p_W.y() = Get<double>(s, &at);
   o.stand.heading_rad = Get<double>(s, &at);
+  o.ball_moved = Get<char>(s, &at);
+  o.ball_moved_s = Get<double>(s, &at);
+  for (int i = 0; i < 3; ++i) o.launch_velocity_W[i] = Get<double>(s, &at);
   return o;
 }
 

@@ -201,8 +201,8 @@ KickOutcome RunKickEpisode(World& world, const KickSetup& setup, const KickScena
   const Eigen::Vector3d ball0(sc.ball.x(), sc.ball.y(), world.Ball().radius_m);
   world.PlaceBall(ball0);
   out.stand = StandForKick(sc.ball, sc.radius_m, sc.offset_m, sc.kick_angle_rad, left_foot);
-  out.stand.p_W += Eigen::Vector2d(ex, ey);
-  out.stand.heading_rad += eh;
+  out.stand.p_W += Eigen::Vector2d(ex, ey) + sc.placement_error_m;
+  out.stand.heading_rad += eh + sc.heading_error_rad;
   world.PlaceRobot(0, out.stand.p_W.x(), out.stand.p_W.y(), out.stand.heading_rad, sc.torso_z_m);
   AgentLink striker(world.Model(), 0, setup.latency_cycles);
 
@@ -242,6 +242,7 @@ KickOutcome RunKickEpisode(World& world, const KickSetup& setup, const KickScena
     out.goalie_settle_cached = true;
   }
   std::vector<Eigen::Vector3d> recent;  // ball positions, for the rest test
+  Eigen::Vector3d ball_before = ball0;  // after the previous step, for the launch velocity
   out.terminal = KickTerminal::kTimeLimit;
 
   for (int c = 0; c < max_cycles; ++c) {
@@ -261,13 +262,21 @@ KickOutcome RunKickEpisode(World& world, const KickSetup& setup, const KickScena
     ++out.cycles;
     const Eigen::Vector3d p = world.BallPosition();
     out.max_ball_height_m = std::max(out.max_ball_height_m, p.z() - world.Ball().radius_m);
-    if (world.BallTouchedRobot(0) && !out.touched) {
+    // a touch during the pre-stance does not count (nor end the episode)
+    if (c >= start_cycle && world.BallTouchedRobot(0) && !out.touched) {
       out.touched = true;
-      out.time_to_contact_s = (c - start_cycle) * dt;
+      out.time_to_contact_s = (c + 1 - start_cycle) * dt;
     }
+    if (!out.ball_moved && (p - ball0).head<2>().norm() > 0.001) {
+      out.ball_moved = true;
+      out.ball_moved_s = (c + 1 - start_cycle) * dt;
+      out.launch_velocity_W = (p - ball_before) / dt;
+    }
+    ball_before = p;
     if (world.TorsoPosition(0).z() < sc.fall_height_m) out.fell = true;
     if (sc.record) {
       out.ball_path.push_back(p);
+      out.ball_orientation_path.push_back(world.BallOrientation());
       out.foot_path.push_back(world.BodyPose(0, foot_body).translation());
       out.striker_poses.push_back(world.BodyPoses(0));
       if (goalie) out.goalie_poses.push_back(world.BodyPoses(1));

@@ -22,11 +22,15 @@ struct KickScenario {
   double offset_m = 0.053;       // torso centre to the right of the ball (ball on the kicking side)
   double kick_angle_rad = 0.0;   // kick direction, CCW from +x
   PlacementNoise noise;          // uniform placement error; zero it for exact placement
+  // an exact placement error added to the drawn one (world x/y, heading), as the server's move
+  Eigen::Vector2d placement_error_m = Eigen::Vector2d::Zero();
+  double heading_error_rad = 0;
   std::uint64_t seed = 1;        // draws the placement error and the goalie's perception noise
   double torso_z_m = 0.39;       // beam height of ut-base-kick.md
   double max_time_s = 15.0;      // from the first kick frame (the base code's optimiser gives up at 15 s)
-  double rest_window_s = 0.5;    // at rest: moved < rest_distance_m over this window
-  double rest_distance_m = 0.01;
+  // at rest: moved < rest_distance_m over this window (the server measurements' rule, 4 mm in 1.2 s)
+  double rest_window_s = 1.2;
+  double rest_distance_m = 0.004;
   double fall_height_m = 0.25;   // torso centre below: fallen (SimSpark's "not standing")
   bool record = false;           // keep per-cycle trajectories (render, debugging)
   // a cheap roll: once the skill has ended and the ball is this far from the striker's torso, the
@@ -48,14 +52,22 @@ struct KickOutcome {
   bool fell = false;          // the striker's torso went below fall_height_m
   bool goalie_touched = false;
   bool goalie_dived = false;
-  double time_to_contact_s = -1;  // first striker-ball contact after the first kick frame
+  // times count from the percept the first kick frame is computed from (the state after
+  // StartCycle() steps), as the server measurements do: the state after step c is at c + 1 - start
+  double time_to_contact_s = -1;  // first striker-ball contact from the first kick frame on
   double max_ball_height_m = 0;
+  // the ball's launch as the server measurements take it: its velocity over the first step in
+  // which it moved (xy more than 1 mm from its start), a backward difference of positions
+  bool ball_moved = false;
+  double ball_moved_s = 0;  // when it first moved (negative: before the first kick frame)
+  Eigen::Vector3d launch_velocity_W = Eigen::Vector3d::Zero();
   std::int64_t cycles = 0;
   int wind_up_resume_cycle = 0;  // > 0: cycles before it were replayed from the wind-up cache
   bool goalie_settle_cached = false;  // the goalie slept in its cached settled pose from cycle 0
   StandPose stand;              // where the striker was placed (with the error)
   // with KickScenario::record
   std::vector<Eigen::Vector3d> ball_path;   // per cycle
+  std::vector<Eigen::Quaterniond> ball_orientation_path;  // per cycle
   std::vector<Eigen::Vector3d> foot_path;   // kicking foot centre per cycle
   std::vector<std::vector<Eigen::Isometry3d>> striker_poses, goalie_poses;  // per cycle
 };

@@ -47,4 +47,34 @@ nlohmann::json KickStatsJson(const KickStats& s) {
           {"goalie_dived", s.goalie_dived}};
 }
 
+nlohmann::json KickTrialJson(const KickOutcome& o, const Placement& p,
+                                     double ball_radius_m) {
+  constexpr double kDeg = 180.0 / 3.14159265358979323846;
+  const Eigen::Vector3d& v = o.launch_velocity_W;
+  nlohmann::json j;
+  j["dx_m"] = p.dx_m;
+  j["dy_m"] = p.dy_m;
+  j["dyaw_deg"] = p.dyaw_deg;
+  j["kick_range_m"] = o.kick_range_m;
+  j["kick_offset_m"] = o.kick_offset_m;
+  j["max_ball_height_m"] = o.max_ball_height_m;
+  j["max_ball_centre_z_m"] = o.max_ball_height_m + ball_radius_m;
+  if (o.ball_moved) {
+    j["launch_speed_m_s"] = v.norm();
+    j["launch_elevation_deg"] = std::atan2(v.z(), v.head<2>().norm()) * kDeg;
+    j["launch_heading_deg"] = std::atan2(v.y(), v.x()) * kDeg;
+    j["ball_moved_s"] = o.ball_moved_s;
+  } else {
+    j["launch_speed_m_s"] = nullptr;
+    j["launch_elevation_deg"] = nullptr;
+    j["launch_heading_deg"] = nullptr;
+    j["ball_moved_s"] = nullptr;
+  }
+  j["time_to_contact_s"] = o.touched ? nlohmann::json(o.time_to_contact_s) : nullptr;
+  j["touched"] = o.touched;
+  j["fell"] = o.fell;
+  j["terminal"] = KickTerminalName(o.terminal);
+  return j;
+}
+
 }  // namespace sim

@@ -7,6 +7,7 @@
 
 #include "learning/stats.h"
 #include "sim/kick_episode.h"
+#include "sim/kick_placements.h"
 
 namespace sim {
 
@@ -32,5 +33,11 @@ KickStats SummarizeKicks(const std::vector<KickOutcome>& outcomes, const Fitness
 //  "misses", "time_to_contact_s", "max_ball_height_m", "terminals": {"goal": n, ...},
 //  "goalie_touched", "goalie_dived"}: the `kicklab kick --json` contract
 nlohmann::json KickStatsJson(const KickStats& stats);
+
+// one kick of `kicklab kick --placements`, in the server measurements' terms: its placement, the
+// outcome, the highest ball point both as kicklab's height of the ball's bottom and as the
+// server's ball-centre z, and the launch (velocity over the first step the ball moved)
+nlohmann::json KickTrialJson(const KickOutcome& outcome, const Placement& placement,
+                                     double ball_radius_m);
 
 }  // namespace sim

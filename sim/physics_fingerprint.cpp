@@ -71,6 +71,12 @@ std::string PhysicsFingerprint(const KickContext& ctx) {
     for (double v : {j.lower_rad, j.upper_rad, j.max_speed_rad_s, j.max_torque_nm})
       f.Add("joint.limit", v);
   }
+  // the episode's conventions (issue 12, the server measurements' rules): rest at 4 mm over 1.2 s,
+  // contact counted from the first kick frame's percept, touches before the kick ignored
+  const KickScenario episode;
+  f.Add("episode.rest", episode.rest_window_s);
+  f.Add("episode.rest", episode.rest_distance_m);
+  f.Add("episode.conventions", 2);
   const KickSetup& setup = ctx.Setup();
   AddSkill(f, "kick", setup.skill->GetSkill());
   f.Add("latency", setup.latency_cycles);

@@ -331,6 +331,10 @@ Eigen::Vector3d World::BallVelocity() const { return ToEigen(dBodyGetLinearVel(o
 Eigen::Vector3d World::BallAngularVelocity() const {
   return ToEigen(dBodyGetAngularVel(ode_->ball));
 }
+Eigen::Quaterniond World::BallOrientation() const {
+  const dReal* q = dBodyGetQuaternion(ode_->ball);
+  return Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
+}
 
 BallZone World::BallZoneNow() const {
   return ClassifyBall(BallPosition(), BallVelocity(), field_, ball_, physics_.goal_rule);

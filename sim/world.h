@@ -62,6 +62,7 @@ class World {
   Eigen::Vector3d BallPosition() const;
   Eigen::Vector3d BallVelocity() const;
   Eigen::Vector3d BallAngularVelocity() const;
+  Eigen::Quaterniond BallOrientation() const;
   BallZone BallZoneNow() const;
 
   // beam semantics (spec §8): torso centre at (x, y, torso_z), upright, facing `heading_rad`

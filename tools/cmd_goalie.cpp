@@ -8,6 +8,8 @@
 #include "robot_models/input_error.h"
 #include "sim/dive_trial.h"
 #include "sim/scenarios.h"
+#include "sim/server_trace.h"
+#include "tools/cli_util.h"
 #include "tools/commands.h"
 
 namespace tools {
@@ -16,6 +18,7 @@ namespace {
 struct GoalieOptions {
   std::string dive;
   std::string csv;
+  std::string trace;  // server-format trace
   bool json = false;
 };
 
@@ -32,6 +35,10 @@ void Run(const GoalieOptions& o) {
   } else {
     throw robot_models::InputError("--dive: '" + o.dive + "': expected left or right");
   }
+  if (!o.trace.empty()) {
+    RequireWritableFolder("--trace", o.trace);
+    opts.trace_cycles_before = 5;  // as the server's simspark_trace_dive_nominal.csv
+  }
   auto world = sim::MakeDefaultWorld(1);
   const sim::GoalieSkills skills = sim::LoadGoalieSkills(world->Model());
   const sim::DiveTrialResult r = sim::RunDiveTrial(*world, 0, skills, opts);
@@ -40,6 +47,15 @@ void Run(const GoalieOptions& o) {
     ExitStatus() = 1;
   }
   if (!o.csv.empty()) learning::WriteFileAtomically(o.csv, sim::DiveCsv(r));
+  if (!o.trace.empty()) {
+    sim::Trace trace =
+        sim::TraceFromFrames(r.trace, world->Model(), sim::DiveTraceBodies(), world->Physics().step_s);
+    trace.comments = {"kicklab goalie --dive " + o.dive + ": " + CommandLine(),
+                      "columns and frames as the server's simspark_trace_*.csv; t_s = simulated "
+                      "time since the placement; t_rel_s = 0: the percept the first dive command "
+                      "is computed from"};
+    learning::WriteFileAtomically(o.trace, sim::TraceCsv(trace));
+  }
   if (o.json) {
     // the field order of the contract: the torso time, then the reaches
     nlohmann::ordered_json j;
@@ -75,6 +91,8 @@ void AddGoalieCommand(CLI::App& app) {
       app.add_subcommand("goalie", "run the goalie dive alone and compare it with the real server");
   cmd->add_option("--dive", o->dive, "left (the goalie's +y) | right")->required();
   cmd->add_option("--csv", o->csv, "write one row per cycle: t_s, torso x y z, reach");
+  cmd->add_option("--trace", o->trace,
+                  "write every body's per-cycle pose in the server's simspark_trace_*.csv format");
   cmd->add_flag("--json", o->json, "print one JSON object");
   cmd->callback([o] { Run(*o); });
 }

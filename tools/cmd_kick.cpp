@@ -1,10 +1,13 @@
 // kicklab kick: N kicks of one skill from one stand, with the placement noise, as statistics.
 #include <cstdio>
 
+#include "learning/atomic_file.h"
 #include "learning/rng.h"
 #include "robot_models/input_error.h"
 #include "sim/kick_batch.h"
+#include "sim/kick_placements.h"
 #include "sim/kick_stats.h"
+#include "sim/kick_trace.h"
 #include "tools/cli_util.h"
 #include "tools/commands.h"
 
@@ -18,6 +21,8 @@ struct KickOptions : KickFlags {
   bool json = false;
   bool no_noise = false;
   bool cached = false;
+  std::string placements;  // CSV dx_m,dy_m,dyaw_deg: exact placements instead of noise and --trials
+  std::string trace;       // one kick's server-format trace
 };
 
 void Run(const KickOptions& o) {
@@ -25,10 +30,20 @@ void Run(const KickOptions& o) {
   ctx_opts.skill = o.skill;
   ctx_opts.goalie = sim::ParseGoalieMode(o.goalie);
   ctx_opts.wind_up_cache = o.cached;
-  sim::KickContext ctx(ctx_opts);
   const auto ball = ParseNumberList("--ball", o.ball, 2);
+  // all input is checked before anything runs or is written
+  std::vector<sim::Placement> placements;
+  if (!o.placements.empty()) placements = sim::ReadPlacements(o.placements);
+  const int kicks = placements.empty() ? o.trials : static_cast<int>(placements.size());
+  if (!o.trace.empty()) {
+    if (kicks != 1)
+      throw robot_models::InputError("--trace: " + std::to_string(kicks) +
+                                     " kicks: expected one (--trials 1 or one placement row)");
+    RequireWritableFolder("--trace", o.trace);
+  }
+  sim::KickContext ctx(ctx_opts);
   std::vector<sim::KickScenario> scenarios;
-  for (int t = 0; t < o.trials; ++t) {
+  for (int t = 0; t < kicks; ++t) {
     sim::KickScenario s;
     s.ball = {ball[0], ball[1]};
     s.radius_m = RequireFinite("--radius", o.radius);
@@ -36,12 +51,35 @@ void Run(const KickOptions& o) {
     s.kick_angle_rad = RequireFinite("--angle", o.angle);
     if (o.no_noise) s.noise = {0, 0};
     s.seed = learning::Rng::ForStream(o.seed, t).NextU64();
+    if (!placements.empty()) s = sim::WithPlacement(s, placements[t]);
     scenarios.push_back(s);
   }
-  const auto outcomes = sim::RunKicks(ctx, scenarios, o.jobs);
+  std::vector<sim::KickOutcome> outcomes;
+  if (!o.trace.empty()) {
+    scenarios[0].record = true;  // in this process: the record does not cross a worker pipe
+    outcomes.push_back(ctx.Run(scenarios[0]));
+    const sim::World& w = ctx.GetWorld();
+    sim::Trace trace = sim::KickTrace(outcomes[0], w.Model(), ctx.Setup().skill->StartCycle(),
+                                      w.Physics().step_s);
+    trace.comments = {"kicklab kick, skill " + o.skill + ": " + CommandLine(),
+                      "columns and frames as the server's simspark_trace_*.csv; t_s = simulated "
+                      "time since the placement (state after the step); t_rel_s = 0: the percept "
+                      "the first kick frame is computed from"};
+    learning::WriteFileAtomically(o.trace, sim::TraceCsv(trace));
+  } else {
+    outcomes = sim::RunKicks(ctx, scenarios, o.jobs);
+  }
   const sim::KickStats stats = sim::SummarizeKicks(outcomes);
   if (o.json) {
-    std::printf("%s\n", sim::KickStatsJson(stats).dump().c_str());
+    nlohmann::json j = sim::KickStatsJson(stats);
+    if (!placements.empty()) {
+      nlohmann::json detail = nlohmann::json::array();
+      for (std::size_t i = 0; i < outcomes.size(); ++i)
+        detail.push_back(
+            sim::KickTrialJson(outcomes[i], placements[i], ctx.GetWorld().Ball().radius_m));
+      j["trials_detail"] = detail;
+    }
+    std::printf("%s\n", j.dump().c_str());
     return;
   }
   std::printf("skill %s, radius %.4f m, offset %.4f m, angle %.4f rad, %d trials\n", o.skill.c_str(),
@@ -67,11 +105,18 @@ void AddKickCommand(CLI::App& app) {
   auto o = std::make_shared<KickOptions>();
   auto* cmd = app.add_subcommand("kick", "run N kicks from a stand position and print statistics");
   AddKickFlags(cmd, *o);
-  cmd->add_option("--trials", o->trials, "number of kicks (default 10)")->check(CLI::Range(1, 1000000));
+  auto* trials = cmd->add_option("--trials", o->trials, "number of kicks (default 10)")
+                     ->check(CLI::Range(1, 1000000));
   cmd->add_option("--seed", o->seed, "seed of the placement noise (default 1)");
   cmd->add_option("--jobs", o->jobs, "worker processes (default: all cores)")->check(CLI::Range(0, 1024));
   cmd->add_flag("--no-noise", o->no_noise, "place exactly, without the kick-start tolerance");
   cmd->add_flag("--cached-wind-up", o->cached, "replay the striker's wind-up from a cache (as phase2 does)");
+  cmd->add_option("--placements", o->placements,
+                  "CSV dx_m,dy_m,dyaw_deg: one kick per row at exactly that placement error "
+                  "(server convention; replaces the noise and --trials); --json adds trials_detail")
+      ->excludes(trials);
+  cmd->add_option("--trace", o->trace,
+                  "write one kick's per-cycle trace in the server's simspark_trace_*.csv format");
   cmd->add_flag("--json", o->json, "print one JSON object");
   cmd->callback([o] { Run(*o); });
 }

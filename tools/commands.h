@@ -21,5 +21,7 @@ void AddEvaluateCommand(CLI::App& app);
 void AddRegressCommand(CLI::App& app);
 void AddGoalieCommand(CLI::App& app);
 void AddRenderCommand(CLI::App& app);
+void AddTraceCommand(CLI::App& app);
+void AddFidelityCommand(CLI::App& app);
 
 }  // namespace tools

@@ -47,6 +47,8 @@ int main(int argc, char** argv) {
   tools::AddRegressCommand(app);
   tools::AddGoalieCommand(app);
   tools::AddRenderCommand(app);
+  tools::AddTraceCommand(app);
+  tools::AddFidelityCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
