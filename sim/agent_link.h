@@ -11,6 +11,14 @@
 
 namespace sim {
 
+// The server answers the percept of the cycle a trainer move lands in as if the move had not
+// happened yet: on rcssserver3d 0.7.3 the percept the first kick (or dive) frame is computed from
+// comes 51 steps after the move for 2 idle + 50 pre-stance cycles (t0 = 1.02 s in the server's
+// traces), and only then do kicklab's torso at the first kick frame (0.1 mm, 0.01 deg) and the
+// dive (reach within 1 mm) match the server's. So a skill's first cycles are computed at the
+// placement, without a step of their own: cycle k from the state after k - this many steps.
+constexpr int kSkillCyclesAtPlacement = 1;
+
 // what an AgentLink carries from one cycle to the next
 struct AgentLinkState {
   std::vector<double> targets_rad, err_prev_deg, pending;

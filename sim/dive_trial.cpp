@@ -68,7 +68,8 @@ DiveTrialResult RunDiveTrial(World& world, int robot, const GoalieSkills& skills
   const SkillPlayer& dive =
       options.side == Side::kLeft ? *skills.dive_left : *skills.dive_right;
   const double dt = world.Physics().step_s;
-  const int start = dive.StartCycle();
+  // the loop cycle (steps since the placement) whose state computes the first dive command
+  const int start = dive.StartCycle() - kSkillCyclesAtPlacement;
   const int cycles = static_cast<int>(std::lround(options.duration_s / dt));
   const double sign = options.side == Side::kLeft ? 1.0 : -1.0;
   const Eigen::Vector2d origin(options.x_m, options.y_m);
@@ -79,6 +80,7 @@ DiveTrialResult RunDiveTrial(World& world, int robot, const GoalieSkills& skills
   DiveTrialResult out;
   world.PlaceRobot(robot, options.x_m, options.y_m, options.heading_rad, options.torso_z_m);
   AgentLink link(world.Model(), robot, options.latency_cycles);
+  for (int k = 0; k < kSkillCyclesAtPlacement; ++k) link.Drive(world, dive.At(k));
   for (int c = 0;; ++c) {
     if (options.trace_cycles_before >= 0 && c >= start - options.trace_cycles_before) {
       TraceFrame f;
@@ -100,7 +102,7 @@ DiveTrialResult RunDiveTrial(World& world, int robot, const GoalieSkills& skills
       out.samples.push_back(s);
     }
     if (c >= start + cycles) break;
-    link.Drive(world, dive.At(c));
+    link.Drive(world, dive.At(c + kSkillCyclesAtPlacement));
     out.status = world.Step();
     if (out.status != StepStatus::kOk) break;
   }

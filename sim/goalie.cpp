@@ -171,6 +171,8 @@ void Goalie::Place(World& world, const Eigen::Vector2d& ball, std::uint64_t seed
   truth_.clear();
   observed_.clear();
   estimate_ = GoalieEstimate{};
+  // the first pre-stance cycles answer the placement (agent_link.h); cycle_ counts steps
+  for (int k = 0; k < kSkillCyclesAtPlacement; ++k) link_->Drive(world, skills_.dive_left->At(k));
   cycle_ = 0;
   dive_started_cycle_ = -1;
   dive_side_ = 0;
@@ -181,20 +183,21 @@ void Goalie::Act(World& world) {
   const bool saw = mode_ == GoalieMode::kDiving && Perceive(world);
   // both dive skills share the idle and pre-stance frames
   const SkillPlayer& stance = *skills_.dive_left;
-  const int prestance_end = stance.StartCycle();
+  // in steps since the placement; skill cycle = cycle_ + kSkillCyclesAtPlacement
+  const int prestance_end = stance.StartCycle() - kSkillCyclesAtPlacement;
   if (saw && dive_started_cycle_ < 0 && cycle_ >= prestance_end) Decide(world);
   if (dive_started_cycle_ >= 0) {
     const SkillPlayer& dive = dive_side_ > 0 ? *skills_.dive_left : *skills_.dive_right;
     if (!world.RobotEnabled(robot_)) world.SetRobotEnabled(robot_, true);
-    link_->Drive(world, dive.At(prestance_end + (cycle_ - dive_started_cycle_)));
+    link_->Drive(world, dive.At(stance.StartCycle() + (cycle_ - dive_started_cycle_)));
   } else if (settled_) {
     // asleep; from cycle 0 when SetSettled() put it there
   } else if (cycle_ < prestance_end) {
-    link_->Drive(world, stance.At(cycle_));
+    link_->Drive(world, stance.At(cycle_ + kSkillCyclesAtPlacement));
   } else {
     // holding the pre-stance: once settled the goalie is put to sleep, a statue holding its pose
     // (its motors keep their last, near-zero velocities); a touch of the ball or a dive wakes it
-    link_->Drive(world, stance.At(prestance_end - 1));
+    link_->Drive(world, stance.At(stance.StartCycle() - 1));
     if (cycle_ >= prestance_end + 10) {
       world.SetRobotEnabled(robot_, false);
       settled_ = true;

@@ -73,8 +73,9 @@ std::shared_ptr<const WindUpCache> BuildWindUpCache(World& world, const KickSetu
   AgentLink link(world.Model(), 0, setup.latency_cycles);
   const SkillPlayer& skill = *setup.skill;
   const std::int64_t freezes = world.SelfCollisionFreezes();
+  for (int k = 0; k < kSkillCyclesAtPlacement; ++k) link.Drive(world, skill.At(k));
   for (int c = 0; c < skill.TotalCycles(); ++c) {
-    link.Drive(world, skill.At(c));
+    link.Drive(world, skill.At(c + kSkillCyclesAtPlacement));
     if (world.Step() != StepStatus::kOk) break;
     cache->states.push_back(world.RobotBodyStates(0));
     cache->motor_velocity.push_back(world.JointVelocityCommands(0));
@@ -205,6 +206,8 @@ KickOutcome RunKickEpisode(World& world, const KickSetup& setup, const KickScena
   out.stand.heading_rad += eh + sc.heading_error_rad;
   world.PlaceRobot(0, out.stand.p_W.x(), out.stand.p_W.y(), out.stand.heading_rad, sc.torso_z_m);
   AgentLink striker(world.Model(), 0, setup.latency_cycles);
+  // loop cycle c plays skill cycle c + kSkillCyclesAtPlacement; the first ones answer the placement
+  for (int k = 0; k < kSkillCyclesAtPlacement; ++k) striker.Drive(world, skill.At(k));
 
   std::unique_ptr<Goalie> goalie;
   if (setup.goalie_mode != GoalieMode::kNone) {
@@ -219,7 +222,10 @@ KickOutcome RunKickEpisode(World& world, const KickSetup& setup, const KickScena
 
   const Eigen::Vector2d d(std::cos(sc.kick_angle_rad), std::sin(sc.kick_angle_rad));
   const Eigen::Vector2d n(-d.y(), d.x());
-  const int start_cycle = skill.StartCycle();
+  // in loop cycles: the one that computes the first kick frame, from the state after start_cycle
+  // steps; the state after loop cycle c's step is at t_rel = (c + 1 - start_cycle)·dt
+  const int start_cycle = skill.StartCycle() - kSkillCyclesAtPlacement;
+  const int skill_cycles = skill.TotalCycles() - kSkillCyclesAtPlacement;
   const int max_cycles = start_cycle + static_cast<int>(std::lround(sc.max_time_s / dt));
   const int window = static_cast<int>(std::lround(sc.rest_window_s / dt));
   // a cached wind-up: the striker sleeps where it was beamed until the cycle its motion resumes at
@@ -252,8 +258,8 @@ KickOutcome RunKickEpisode(World& world, const KickSetup& setup, const KickScena
                                w.motor_velocity[c - 1]);
       striker.SetState(w.link[c - 1]);
     }
-    if (c >= resume && (world.RobotEnabled(0) || c < skill.TotalCycles()))
-      striker.Drive(world, skill.At(c));
+    if (c >= resume && (world.RobotEnabled(0) || c < skill_cycles))
+      striker.Drive(world, skill.At(c + kSkillCyclesAtPlacement));
     if (goalie) goalie->Act(world);
     if (world.Step() != StepStatus::kOk) {
       out.terminal = KickTerminal::kInvalid;
@@ -294,13 +300,13 @@ KickOutcome RunKickEpisode(World& world, const KickSetup& setup, const KickScena
       break;
     }
     // a cheap roll once the kick is over and the ball is clear
-    if (sc.freeze_striker_after_kick && world.RobotEnabled(0) && c >= skill.TotalCycles() &&
+    if (sc.freeze_striker_after_kick && world.RobotEnabled(0) && c >= skill_cycles &&
         (p.head<2>() - world.TorsoPosition(0).head<2>()).norm() > sc.freeze_clearance_m)
       world.SetRobotEnabled(0, false);
 
     recent.push_back(p);
     if (static_cast<int>(recent.size()) > window + 1) recent.erase(recent.begin());
-    const bool skill_over = c >= skill.TotalCycles();
+    const bool skill_over = c >= skill_cycles;
     if ((out.touched || skill_over) && c > start_cycle &&
         static_cast<int>(recent.size()) == window + 1 &&
         (recent.back() - recent.front()).norm() < sc.rest_distance_m) {

@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "sim/agent_link.h"
+
 namespace sim {
 
 Trace KickTrace(const KickOutcome& o, const robot_models::RobotModel& model, int start_cycle,
@@ -10,7 +12,9 @@ Trace KickTrace(const KickOutcome& o, const robot_models::RobotModel& model, int
   const std::size_t n = o.striker_poses.size();
   if (n == 0 || o.ball_path.size() != n || o.ball_orientation_path.size() != n)
     throw std::logic_error("kick trace: the episode was not recorded");
-  // recorded entry i is the state after step i + 1, at t_rel = (i + 1 - start_cycle)·dt
+  // recorded entry i is the state after step i + 1; the first kick frame is computed from the
+  // state after start_cycle - kSkillCyclesAtPlacement steps (t_rel = 0)
+  start_cycle -= kSkillCyclesAtPlacement;
   const long first = std::max(0L, static_cast<long>(start_cycle) - 1 - window.cycles_before);
   long last = static_cast<long>(n) - 1;
   if (o.ball_moved) {

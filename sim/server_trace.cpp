@@ -55,7 +55,7 @@ Trace TraceFromFrames(const std::vector<TraceFrame>& frames, const robot_models:
       row.body = bodies[i];
       if (index[i] < 0) {
         row.p_W = fr.ball_p_W;
-        row.R_server = ToServerAxes(fr.ball_q_WB.toRotationMatrix());
+        row.R_server = fr.ball_q_WB.toRotationMatrix();  // a sphere: no model frame to turn
         row.has_velocity = true;
         row.v_W = f == 0 ? Eigen::Vector3d::Zero().eval()
                          : ((fr.ball_p_W - frames[f - 1].ball_p_W) / dt).eval();

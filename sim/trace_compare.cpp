@@ -11,11 +11,13 @@ constexpr double kDeg = 180.0 / 3.14159265358979323846;
 // rows are matched by time in whole milliseconds, which both kicklab and the server print exactly
 long TimeKey(double t_s) { return std::lround(t_s * 1000.0); }
 
-// the angle of the rotation taking one orientation to the other (the server's float32 matrices are
-// not quite orthonormal, so the cosine is clamped)
+// the angle of the rotation taking one orientation to the other, from both its sine (the skew
+// part) and its cosine (the trace): acos alone reads 0.1 deg between two equal float32 matrices,
+// which are orthonormal only to about 1e-6
 double AngleBetweenDeg(const Eigen::Matrix3d& Ra, const Eigen::Matrix3d& Rb) {
-  const double c = ((Ra.transpose() * Rb).trace() - 1.0) / 2.0;
-  return std::acos(std::clamp(c, -1.0, 1.0)) * kDeg;
+  const Eigen::Matrix3d M = Ra.transpose() * Rb;
+  const Eigen::Vector3d skew(M(2, 1) - M(1, 2), M(0, 2) - M(2, 0), M(1, 0) - M(0, 1));
+  return std::atan2(skew.norm() / 2.0, (M.trace() - 1.0) / 2.0) * kDeg;
 }
 
 std::vector<std::string> BodyOrder(const Trace& t) {

@@ -13,22 +13,18 @@
 namespace sim {
 namespace {
 
-// The dive on the real server (rcssserver3d 0.7.3), /work/shared/spec/goalie-dive.md "What it did":
-// torso centre below 0.25 m at 0.42 ± 0.06 s; reach (largest lateral extent of any collision box
-// corner) at 0.2 ... 1.0 s, ± 0.05 m; final torso centre (-14.60, 0.70, 0.135).
+// The dive on the real server (rcssserver3d 0.7.3), goalie-dive.md "What it did" and its trace
+// (tests/data/reference/simspark_trace_dive_nominal.csv): torso centre below 0.25 m at 0.42 s;
+// reach (largest lateral extent of any collision box corner) 0.266 / 0.556 / 0.885 / 0.970 m at
+// 0.2 / 0.4 / 0.6 / 0.8 s, 0.97 at 1.0 s; final torso centre (-14.60, 0.70, 0.135). Issue 12's
+// targets: the torso time within 0.02 s, the reaches within 0.03 m. Until the placement timing was
+// fixed (agent_link.h kSkillCyclesAtPlacement: the dive started one step later than the server's)
+// kicklab reached about 6 cm short from 0.4 s on (0.494 / 0.828 / 0.907) and went down at 0.44 s.
 constexpr double kServerBelowS = 0.42;
-constexpr double kServerBelowTolS = 0.06;
-constexpr double kServerReachM[] = {0.27, 0.56, 0.89, 0.97, 0.97};  // at 0.2, 0.4, 0.6, 0.8, 1.0 s
-constexpr double kServerReachTolM = 0.05;
-// kicklab's dive reaches about 6 cm less than the server's from 0.4 s on (0.49 / 0.67 / 0.83 /
-// 0.91 / 0.90 at 0.4 / 0.5 / 0.6 / 0.8 / 1.0 s) with the PD law, gains, pre-stance and latency as
-// specified. A check of contacts, surface combination, hinge effector and stop rule, the .skl
-// timing, the setup and the URDF against the spec found no mismatch. The dive is knife-edge in
-// the pre-stance state: the robot is still rocking at t = 0 and leaves the ground (both feet) from
-// 0.06 to 0.3 s, and moving the placement height by 0.5 mm flips the 0.4 s reach between ~0.50
-// and ~0.56 m (over 0.380 ... 0.400 m: 0.54 ± 0.02 / 0.85 ± 0.02 / 0.89 ± 0.03 at 0.4 / 0.6 /
-// 0.8 s). Those reaches are held to this wider band so that a regression still shows.
-constexpr double kKnownDeviationTolM = 0.08;
+constexpr double kServerBelowTolS = 0.02 + 1e-9;
+constexpr double kServerReachM[] = {0.266, 0.556, 0.885, 0.970, 0.97};  // at 0.2 ... 1.0 s
+constexpr double kServerReachTolM = 0.03;
+constexpr double kKnownDeviationTolM = kServerReachTolM;
 
 const GoalieSkills& Skills() {
   static const GoalieSkills skills = LoadGoalieSkills(*DefaultRobotModel());
@@ -51,7 +47,7 @@ void ExpectLikeTheServer(const DiveTrialResult& r, const char* side) {
   ASSERT_EQ(r.reach_m.size(), 5u);
   EXPECT_NEAR(r.reach_m[0], kServerReachM[0], kServerReachTolM);
   for (int i = 1; i < 5; ++i) EXPECT_NEAR(r.reach_m[i], kServerReachM[i], kKnownDeviationTolM) << i;
-  // 0.3 s (0.36 on the server) sits within the spec's band, 0.5 s (0.73) does not
+  // 0.3 s and 0.5 s: 0.36 and 0.73 on the server
   EXPECT_NEAR(r.samples.at(15).reach_m, 0.36, kServerReachTolM);
   EXPECT_NEAR(r.samples.at(25).reach_m, 0.73, kKnownDeviationTolM);
   // lying on its side, torso centre at the height of the server's, to the dive side

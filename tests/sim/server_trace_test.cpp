@@ -7,7 +7,9 @@
 #include <cmath>
 
 #include "robot_models/input_error.h"
+#include "sim/dive_trial.h"
 #include "sim/kick_batch.h"
+#include "sim/scenarios.h"
 #include "sim/kick_trace.h"
 #include "sim/server_trace.h"
 #include "sim/trace_compare.h"
@@ -106,6 +108,47 @@ TEST(ServerTrace, RecordedKickCoversTheServersWindow) {
   EXPECT_EQ(t.rows[9].body, "ball");
   EXPECT_TRUE(t.rows[9].has_velocity);
   EXPECT_LT(t.rows[9].v_W.norm(), 1e-6);
+}
+
+// issue 12: with the placement timing of the server (agent_link.h), kicklab's nominal kick starts
+// in the server's posture and its dive follows the server's body by body
+TEST(ServerTrace, NominalKickStartsInTheServersPosture) {
+  sim::KickContext ctx(sim::KickContextOptions{});
+  sim::KickScenario s;
+  s.noise = {0, 0};
+  s.record = true;
+  const sim::KickOutcome o = ctx.Run(s);
+  const sim::Trace mine = sim::KickTrace(o, ctx.GetWorld().Model(), ctx.Setup().skill->StartCycle(),
+                                         ctx.GetWorld().Physics().step_s);
+  const sim::TraceComparison c =
+      sim::CompareTraces(sim::ReadTrace(kRef + "simspark_trace_ut_kick_nominal.csv"), mine, {});
+  ASSERT_TRUE(c.a.torso.found && c.b.torso.found);
+  EXPECT_NEAR(c.b.torso.p_W.x(), c.a.torso.p_W.x(), 0.002);
+  EXPECT_NEAR(c.b.torso.p_W.z(), c.a.torso.p_W.z(), 0.002);
+  EXPECT_NEAR(c.b.torso.pitch_deg, c.a.torso.pitch_deg, 0.5);
+  EXPECT_NEAR(c.b.launch.t_rel_s, c.a.launch.t_rel_s, 1e-9);  // the ball moves on the same cycle
+  for (const auto& d : c.bodies) {
+    if (d.body == "ball") continue;
+    // no body departs by 2 mm before 0.8 s (before the fix: the torso from the first row)
+    ASSERT_TRUE(!d.position_crossed || d.first_position_t_s > 0.8) << d.body;
+  }
+}
+
+TEST(ServerTrace, DiveFollowsTheServersBodyByBody) {
+  auto world = sim::MakeDefaultWorld(1);
+  sim::DiveTrialOptions opts;
+  opts.trace_cycles_before = 5;
+  const sim::DiveTrialResult r =
+      sim::RunDiveTrial(*world, 0, sim::LoadGoalieSkills(world->Model()), opts);
+  const sim::Trace mine =
+      sim::TraceFromFrames(r.trace, world->Model(), sim::DiveTraceBodies(), world->Physics().step_s);
+  const sim::TraceComparison c =
+      sim::CompareTraces(sim::ReadTrace(kRef + "simspark_trace_dive_nominal.csv"), mine, {});
+  ASSERT_EQ(c.bodies.size(), sim::DiveTraceBodies().size());
+  for (const auto& d : c.bodies) {
+    EXPECT_GE(d.cycles, 60) << d.body;
+    EXPECT_LT(d.max_position_m, 0.015) << d.body;  // measured: 8 mm at most over 1.2 s
+  }
 }
 
 TEST(ServerTrace, BadFilesNameFileLineFieldAndExpected) {
