@@ -1,6 +1,7 @@
 #include "sim/physics_fingerprint.h"
 
 #include "learning/fingerprint.h"
+#include "sim/agent_link.h"
 #include "sim/contact_surfaces.h"
 
 namespace sim {
@@ -77,6 +78,7 @@ std::string PhysicsFingerprint(const KickContext& ctx) {
   f.Add("episode.rest", episode.rest_window_s);
   f.Add("episode.rest", episode.rest_distance_m);
   f.Add("episode.conventions", 2);
+  f.Add("placement.skill_cycles", kSkillCyclesAtPlacement);
   const KickSetup& setup = ctx.Setup();
   AddSkill(f, "kick", setup.skill->GetSkill());
   f.Add("latency", setup.latency_cycles);
