@@ -45,6 +45,7 @@ std::string PhysicsFingerprint(const KickContext& ctx) {
     f.Add("physics", v);
   f.Add("physics.contacts", p.max_contacts_per_pair);
   f.Add("physics.auto_disable", p.auto_disable);
+  f.Add("physics.asleep_contacts", true);  // issue 12: contacts of asleep bodies are made
   f.Add("physics.goal_rule", static_cast<int>(p.goal_rule));
   f.Add("physics.self_collision", p.self_collision.enabled);
   f.Add("physics.self_collision", p.self_collision.tolerance_m);

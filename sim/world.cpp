@@ -123,8 +123,10 @@ void World::Ode::NearCallback(void* data, dGeomID o1, dGeomID o2) {
   dBodyID b1 = dGeomGetBody(o1);
   dBodyID b2 = dGeomGetBody(o2);
   if (!b1 && !b2) return;
-  // a contact between disabled (or static) bodies would be skipped by the island builder anyway
-  if ((!b1 || !dBodyIsEnabled(b1)) && (!b2 || !dBodyIsEnabled(b2))) return;
+  // Contacts of asleep bodies are made too, as SimSpark makes them (spec §4 skips only pairs that
+  // share a non-contact joint): when a contact wakes a body in this step, ODE's island builder
+  // pulls in its other contacts. Skipping them lost the resting ball's ground contact in the step
+  // the toe meets it (issue 12: the launch was 4-7 deg steeper than the server's).
   const auto* g1 = static_cast<const GeomInfo*>(dGeomGetData(o1));
   const auto* g2 = static_cast<const GeomInfo*>(dGeomGetData(o2));
   if (g1->robot >= 0 && g1->robot == g2->robot) return;

@@ -127,6 +127,10 @@ TEST(ServerTrace, NominalKickStartsInTheServersPosture) {
   EXPECT_NEAR(c.b.torso.p_W.z(), c.a.torso.p_W.z(), 0.002);
   EXPECT_NEAR(c.b.torso.pitch_deg, c.a.torso.pitch_deg, 0.5);
   EXPECT_NEAR(c.b.launch.t_rel_s, c.a.launch.t_rel_s, 1e-9);  // the ball moves on the same cycle
+  // issue 12's launch targets, 3 % and 3 deg (measured 6.034 m/s, 18.2 deg against 6.063, 20.9;
+  // with asleep bodies' contacts skipped the resting ball lost its ground contact: 25.2 deg)
+  EXPECT_NEAR(c.b.launch.speed_m_s, c.a.launch.speed_m_s, 0.03 * c.a.launch.speed_m_s);
+  EXPECT_NEAR(c.b.launch.elevation_deg, c.a.launch.elevation_deg, 3.0);
   for (const auto& d : c.bodies) {
     if (d.body == "ball") continue;
     // no body departs by 2 mm before 0.8 s (before the fix: the torso from the first row)
