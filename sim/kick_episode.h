@@ -1,7 +1,7 @@
 #pragma once
 // One kick episode (DESIGN.md §3 "Episode"): place the ball, place the striker behind it (beam
 // semantics, placement error drawn from the scenario's seed), place the goalie, play the kick skill
-// cycle by cycle, then let the ball run until it rests (moved < 0.01 m over 0.5 s), scores, leaves
+// cycle by cycle, then let the ball run until it rests (moved < 4 mm over 1.2 s), scores, leaves
 // the field, touches the goalie, or the time limit passes.
 #include <Eigen/Geometry>
 #include <cstdint>
