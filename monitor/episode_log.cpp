@@ -86,19 +86,22 @@ void EpisodeLog::AddKick(const sim::KickOutcome& o) {
 }
 
 void EpisodeLog::AddDive(const sim::DiveTrialResult& r) {
-  const std::size_t n = r.body_poses.size();
-  if (n == 0 || r.ball_poses.size() != n)
-    throw robot_models::InputError("monitor log: the dive was not recorded (expected "
-                                   "DiveTrialOptions::record = true)");
+  const std::size_t n = r.trace.size();
+  if (n == 0 || r.trace.front().t_s != 0)
+    throw robot_models::InputError("monitor log: the dive was not recorded from its placement "
+                                   "(expected DiveTrialOptions::trace_cycles_before = "
+                                   "kFromPlacement)");
   if (options_.robots.size() != 1)
     throw robot_models::InputError("monitor log: a dive log holds one robot, not " +
                                    std::to_string(options_.robots.size()));
   std::vector<Frame> frames(n);
   for (std::size_t c = 0; c < n; ++c) {
     // entry c is the state after c steps from the placement
+    const sim::TraceFrame& t = r.trace[c];
     frames[c].time_s = time_s_ + c * options_.cycle_s;
-    frames[c].ball = r.ball_poses[c];
-    frames[c].robots.push_back(r.body_poses[c]);
+    frames[c].ball.linear() = t.ball_q_WB.toRotationMatrix();
+    frames[c].ball.translation() = t.ball_p_W;
+    frames[c].robots.push_back(t.X_WB);
     frames[c].score_left = score_left_;
     frames[c].score_right = score_right_;
   }

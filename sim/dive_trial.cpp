@@ -68,7 +68,8 @@ DiveTrialResult RunDiveTrial(World& world, int robot, const GoalieSkills& skills
   const SkillPlayer& dive =
       options.side == Side::kLeft ? *skills.dive_left : *skills.dive_right;
   const double dt = world.Physics().step_s;
-  const int start = dive.StartCycle();
+  // the loop cycle (steps since the placement) whose state computes the first dive command
+  const int start = dive.StartCycle() - kSkillCyclesAtPlacement;
   const int cycles = static_cast<int>(std::lround(options.duration_s / dt));
   const double sign = options.side == Side::kLeft ? 1.0 : -1.0;
   const Eigen::Vector2d origin(options.x_m, options.y_m);
@@ -79,13 +80,16 @@ DiveTrialResult RunDiveTrial(World& world, int robot, const GoalieSkills& skills
   DiveTrialResult out;
   world.PlaceRobot(robot, options.x_m, options.y_m, options.heading_rad, options.torso_z_m);
   AgentLink link(world.Model(), robot, options.latency_cycles);
+  for (int k = 0; k < kSkillCyclesAtPlacement; ++k) link.Drive(world, dive.At(k));
   for (int c = 0;; ++c) {
-    if (options.record) {
-      out.body_poses.push_back(world.BodyPoses(robot));
-      Eigen::Isometry3d X_WBall = Eigen::Isometry3d::Identity();
-      X_WBall.linear() = world.BallOrientation().toRotationMatrix();
-      X_WBall.translation() = world.BallPosition();
-      out.ball_poses.push_back(X_WBall);
+    if (options.trace_cycles_before >= 0 && start - c <= options.trace_cycles_before) {
+      TraceFrame f;
+      f.t_s = c * dt;
+      f.t_rel_s = (c - start) * dt;
+      f.X_WB = world.BodyPoses(robot);
+      f.ball_p_W = world.BallPosition();
+      f.ball_q_WB = world.BallOrientation();
+      out.trace.push_back(f);
     }
     if (c >= start) {
       // the state the agent reads at cycle c, i.e. after c steps
@@ -98,7 +102,7 @@ DiveTrialResult RunDiveTrial(World& world, int robot, const GoalieSkills& skills
       out.samples.push_back(s);
     }
     if (c >= start + cycles) break;
-    link.Drive(world, dive.At(c));
+    link.Drive(world, dive.At(c + kSkillCyclesAtPlacement));
     out.status = world.Step();
     if (out.status != StepStatus::kOk) break;
   }

@@ -4,10 +4,12 @@
 // UT PD law with SimSpark's one-cycle command latency. t = 0 is the cycle whose joint readings
 // compute the first dive command.
 #include <Eigen/Geometry>
+#include <limits>
 #include <string>
 #include <vector>
 
 #include "sim/goalie.h"
+#include "sim/server_trace.h"
 #include "sim/skill.h"
 #include "sim/world.h"
 
@@ -22,7 +24,10 @@ struct DiveTrialOptions {
   int latency_cycles = 1;          // 1: SimSpark, a command acts one cycle late; 0: at once
   double below_height_m = 0.25;    // the "torso down" threshold
   std::vector<double> reach_times_s = {0.2, 0.4, 0.6, 0.8, 1.0};
-  bool record = false;             // keep every cycle's body and ball poses (monitor logs)
+  // >= 0: keep every body's and the ball's pose from this many cycles before t = 0 (at most from
+  // the placement: kFromPlacement keeps the whole trial, as monitor logs show it)
+  int trace_cycles_before = -1;
+  static constexpr int kFromPlacement = std::numeric_limits<int>::max();
 };
 
 struct DiveSample {
@@ -37,10 +42,7 @@ struct DiveTrialResult {
   Eigen::Vector3d torso_start_W = Eigen::Vector3d::Zero();  // at t = 0
   Eigen::Vector3d torso_final_W = Eigen::Vector3d::Zero();
   std::vector<DiveSample> samples;  // one per cycle from t = 0
-  // with options.record: the state after c steps for every cycle c from the placement (c = 0), so
-  // entry c is at t = (c - first dive cycle) * step; the robot's bodies in model order, and the ball
-  std::vector<std::vector<Eigen::Isometry3d>> body_poses;
-  std::vector<Eigen::Isometry3d> ball_poses;
+  std::vector<TraceFrame> trace;    // with options.trace_cycles_before, one per cycle
   StepStatus status = StepStatus::kOk;
 };
 

@@ -73,8 +73,9 @@ std::shared_ptr<const WindUpCache> BuildWindUpCache(World& world, const KickSetu
   AgentLink link(world.Model(), 0, setup.latency_cycles);
   const SkillPlayer& skill = *setup.skill;
   const std::int64_t freezes = world.SelfCollisionFreezes();
+  for (int k = 0; k < kSkillCyclesAtPlacement; ++k) link.Drive(world, skill.At(k));
   for (int c = 0; c < skill.TotalCycles(); ++c) {
-    link.Drive(world, skill.At(c));
+    link.Drive(world, skill.At(c + kSkillCyclesAtPlacement));
     if (world.Step() != StepStatus::kOk) break;
     cache->states.push_back(world.RobotBodyStates(0));
     cache->motor_velocity.push_back(world.JointVelocityCommands(0));
@@ -201,10 +202,12 @@ KickOutcome RunKickEpisode(World& world, const KickSetup& setup, const KickScena
   const Eigen::Vector3d ball0(sc.ball.x(), sc.ball.y(), world.Ball().radius_m);
   world.PlaceBall(ball0);
   out.stand = StandForKick(sc.ball, sc.radius_m, sc.offset_m, sc.kick_angle_rad, left_foot);
-  out.stand.p_W += Eigen::Vector2d(ex, ey);
-  out.stand.heading_rad += eh;
+  out.stand.p_W += Eigen::Vector2d(ex, ey) + sc.placement_error_m;
+  out.stand.heading_rad += eh + sc.heading_error_rad;
   world.PlaceRobot(0, out.stand.p_W.x(), out.stand.p_W.y(), out.stand.heading_rad, sc.torso_z_m);
   AgentLink striker(world.Model(), 0, setup.latency_cycles);
+  // loop cycle c plays skill cycle c + kSkillCyclesAtPlacement; the first ones answer the placement
+  for (int k = 0; k < kSkillCyclesAtPlacement; ++k) striker.Drive(world, skill.At(k));
 
   std::unique_ptr<Goalie> goalie;
   if (setup.goalie_mode != GoalieMode::kNone) {
@@ -219,7 +222,10 @@ KickOutcome RunKickEpisode(World& world, const KickSetup& setup, const KickScena
 
   const Eigen::Vector2d d(std::cos(sc.kick_angle_rad), std::sin(sc.kick_angle_rad));
   const Eigen::Vector2d n(-d.y(), d.x());
-  const int start_cycle = skill.StartCycle();
+  // in loop cycles: the one that computes the first kick frame, from the state after start_cycle
+  // steps; the state after loop cycle c's step is at t_rel = (c + 1 - start_cycle)·dt
+  const int start_cycle = skill.StartCycle() - kSkillCyclesAtPlacement;
+  const int skill_cycles = skill.TotalCycles() - kSkillCyclesAtPlacement;
   const int max_cycles = start_cycle + static_cast<int>(std::lround(sc.max_time_s / dt));
   const int window = static_cast<int>(std::lround(sc.rest_window_s / dt));
   // a cached wind-up: the striker sleeps where it was beamed until the cycle its motion resumes at
@@ -242,6 +248,7 @@ KickOutcome RunKickEpisode(World& world, const KickSetup& setup, const KickScena
     out.goalie_settle_cached = true;
   }
   std::vector<Eigen::Vector3d> recent;  // ball positions, for the rest test
+  Eigen::Vector3d ball_before = ball0;  // after the previous step, for the launch velocity
   out.terminal = KickTerminal::kTimeLimit;
 
   for (int c = 0; c < max_cycles; ++c) {
@@ -251,8 +258,8 @@ KickOutcome RunKickEpisode(World& world, const KickSetup& setup, const KickScena
                                w.motor_velocity[c - 1]);
       striker.SetState(w.link[c - 1]);
     }
-    if (c >= resume && (world.RobotEnabled(0) || c < skill.TotalCycles()))
-      striker.Drive(world, skill.At(c));
+    if (c >= resume && (world.RobotEnabled(0) || c < skill_cycles))
+      striker.Drive(world, skill.At(c + kSkillCyclesAtPlacement));
     if (goalie) goalie->Act(world);
     if (world.Step() != StepStatus::kOk) {
       out.terminal = KickTerminal::kInvalid;
@@ -261,10 +268,17 @@ KickOutcome RunKickEpisode(World& world, const KickSetup& setup, const KickScena
     ++out.cycles;
     const Eigen::Vector3d p = world.BallPosition();
     out.max_ball_height_m = std::max(out.max_ball_height_m, p.z() - world.Ball().radius_m);
-    if (world.BallTouchedRobot(0) && !out.touched) {
+    // a touch during the pre-stance does not count (nor end the episode)
+    if (c >= start_cycle && world.BallTouchedRobot(0) && !out.touched) {
       out.touched = true;
-      out.time_to_contact_s = (c - start_cycle) * dt;
+      out.time_to_contact_s = (c + 1 - start_cycle) * dt;
     }
+    if (!out.ball_moved && (p - ball0).head<2>().norm() > 0.001) {
+      out.ball_moved = true;
+      out.ball_moved_s = (c + 1 - start_cycle) * dt;
+      out.launch_velocity_W = (p - ball_before) / dt;
+    }
+    ball_before = p;
     if (world.TorsoPosition(0).z() < sc.fall_height_m) out.fell = true;
     if (sc.record) {
       out.ball_path.push_back(p);
@@ -286,13 +300,13 @@ KickOutcome RunKickEpisode(World& world, const KickSetup& setup, const KickScena
       break;
     }
     // a cheap roll once the kick is over and the ball is clear
-    if (sc.freeze_striker_after_kick && world.RobotEnabled(0) && c >= skill.TotalCycles() &&
+    if (sc.freeze_striker_after_kick && world.RobotEnabled(0) && c >= skill_cycles &&
         (p.head<2>() - world.TorsoPosition(0).head<2>()).norm() > sc.freeze_clearance_m)
       world.SetRobotEnabled(0, false);
 
     recent.push_back(p);
     if (static_cast<int>(recent.size()) > window + 1) recent.erase(recent.begin());
-    const bool skill_over = c >= skill.TotalCycles();
+    const bool skill_over = c >= skill_cycles;
     if ((out.touched || skill_over) && c > start_cycle &&
         static_cast<int>(recent.size()) == window + 1 &&
         (recent.back() - recent.front()).norm() < sc.rest_distance_m) {

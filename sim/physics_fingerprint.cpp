@@ -1,6 +1,7 @@
 #include "sim/physics_fingerprint.h"
 
 #include "learning/fingerprint.h"
+#include "sim/agent_link.h"
 #include "sim/contact_surfaces.h"
 
 namespace sim {
@@ -44,6 +45,7 @@ std::string PhysicsFingerprint(const KickContext& ctx) {
     f.Add("physics", v);
   f.Add("physics.contacts", p.max_contacts_per_pair);
   f.Add("physics.auto_disable", p.auto_disable);
+  f.Add("physics.asleep_contacts", true);  // issue 12: contacts of asleep bodies are made
   f.Add("physics.goal_rule", static_cast<int>(p.goal_rule));
   f.Add("physics.self_collision", p.self_collision.enabled);
   f.Add("physics.self_collision", p.self_collision.tolerance_m);
@@ -71,6 +73,13 @@ std::string PhysicsFingerprint(const KickContext& ctx) {
     for (double v : {j.lower_rad, j.upper_rad, j.max_speed_rad_s, j.max_torque_nm})
       f.Add("joint.limit", v);
   }
+  // the episode's conventions (issue 12, the server measurements' rules): rest at 4 mm over 1.2 s,
+  // contact counted from the first kick frame's percept, touches before the kick ignored
+  const KickScenario episode;
+  f.Add("episode.rest", episode.rest_window_s);
+  f.Add("episode.rest", episode.rest_distance_m);
+  f.Add("episode.conventions", 2);
+  f.Add("placement.skill_cycles", kSkillCyclesAtPlacement);
   const KickSetup& setup = ctx.Setup();
   AddSkill(f, "kick", setup.skill->GetSkill());
   f.Add("latency", setup.latency_cycles);

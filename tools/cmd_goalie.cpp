@@ -8,6 +8,8 @@
 #include "robot_models/input_error.h"
 #include "sim/dive_trial.h"
 #include "sim/scenarios.h"
+#include "sim/server_trace.h"
+#include "tools/cli_util.h"
 #include "tools/commands.h"
 #include "tools/monitor_log_cli.h"
 
@@ -17,6 +19,7 @@ namespace {
 struct GoalieOptions {
   std::string dive;
   std::string csv;
+  std::string trace;  // server-format trace
   bool json = false;
   LogFlags log;
 };
@@ -35,7 +38,13 @@ void Run(const GoalieOptions& o) {
     throw robot_models::InputError("--dive: '" + o.dive + "': expected left or right");
   }
   const int log_stride = CheckLogFlags(o.log, "--log", sim::PhysicsSpec{}.step_s);
-  opts.record = !o.log.path.empty();
+  constexpr int kTraceCyclesBefore = 5;  // as the server's simspark_trace_dive_nominal.csv
+  if (!o.trace.empty()) {
+    RequireWritableFolder("--trace", o.trace);
+    opts.trace_cycles_before = kTraceCyclesBefore;
+  }
+  // a log shows the whole trial; the trace is then cut from it
+  if (!o.log.path.empty()) opts.trace_cycles_before = sim::DiveTrialOptions::kFromPlacement;
   auto world = sim::MakeDefaultWorld(1);
   const sim::GoalieSkills skills = sim::LoadGoalieSkills(world->Model());
   const sim::DiveTrialResult r = sim::RunDiveTrial(*world, 0, skills, opts);
@@ -45,6 +54,18 @@ void Run(const GoalieOptions& o) {
   }
   if (!o.csv.empty()) learning::WriteFileAtomically(o.csv, sim::DiveCsv(r));
   if (!o.log.path.empty()) LogDive(*world, r, o.log, log_stride);
+  if (!o.trace.empty()) {
+    const double dt = world->Physics().step_s;
+    std::vector<sim::TraceFrame> frames;
+    for (const sim::TraceFrame& f : r.trace)
+      if (f.t_rel_s > -(kTraceCyclesBefore + 0.5) * dt) frames.push_back(f);
+    sim::Trace trace = sim::TraceFromFrames(frames, world->Model(), sim::DiveTraceBodies(), dt);
+    trace.comments = {"kicklab goalie --dive " + o.dive + ": " + CommandLine(),
+                      "columns and frames as the server's simspark_trace_*.csv; t_s = simulated "
+                      "time since the placement; t_rel_s = 0: the percept the first dive command "
+                      "is computed from"};
+    learning::WriteFileAtomically(o.trace, sim::TraceCsv(trace));
+  }
   if (o.json) {
     // the field order of the contract: the torso time, then the reaches
     nlohmann::ordered_json j;
@@ -80,6 +101,8 @@ void AddGoalieCommand(CLI::App& app) {
       app.add_subcommand("goalie", "run the goalie dive alone and compare it with the real server");
   cmd->add_option("--dive", o->dive, "left (the goalie's +y) | right")->required();
   cmd->add_option("--csv", o->csv, "write one row per cycle: t_s, torso x y z, reach");
+  cmd->add_option("--trace", o->trace,
+                  "write every body's per-cycle pose in the server's simspark_trace_*.csv format");
   cmd->add_flag("--json", o->json, "print one JSON object");
   AddLogFlags(cmd, o->log, "--log", "write the dive, from the placement,");
   cmd->callback([o] { Run(*o); });

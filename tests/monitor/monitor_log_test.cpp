@@ -400,7 +400,7 @@ TEST(MonitorLog, DiveSceneHasTheServersTree) {
   auto world = sim::MakeDefaultWorld(1);
   const sim::GoalieSkills skills = sim::LoadGoalieSkills(world->Model());
   sim::DiveTrialOptions opts;
-  opts.record = true;
+  opts.trace_cycles_before = sim::DiveTrialOptions::kFromPlacement;
   opts.duration_s = 0.4;
   opts.reach_times_s = {0.2};
   const sim::DiveTrialResult r = sim::RunDiveTrial(*world, 0, skills, opts);
@@ -410,7 +410,7 @@ TEST(MonitorLog, DiveSceneHasTheServersTree) {
   monitor::EpisodeLog log(world->Model(), world->Field(), world->Ball(), o);
   log.AddDive(r);
   const auto ours = monitor_test::ParseLog(log.Writer().Text());
-  ASSERT_EQ(ours.size(), r.body_poses.size());
+  ASSERT_EQ(ours.size(), r.trace.size());
   const auto server = ReadLog(kRef + "simspark_monitor_dive_step0.02.log.gz");
   EXPECT_EQ(Outline(ours[0].nodes), Outline(server[156].nodes));
   EXPECT_TRUE(ours[0].Predicate("team_right").empty());
