@@ -23,6 +23,7 @@ constexpr TableKind kAllKinds[] = {TableKind::kPhase1, TableKind::kPolicy, Table
 constexpr std::size_t kSidecarHeaderBytes = 16;  // magic, uint32 num_states, uint32 num_actions
 constexpr std::size_t kSidecarEntryBytes = 12;   // double value + uint32 visits
 constexpr std::size_t kSidecarTrailerBytes = 8;  // uint64 FNV-1a 64 of everything before it
+constexpr int kMaxTableDepth = 64;  // objects and arrays; kicklab's own tables nest at most 5
 
 bool IsHex16(const std::string& s) {
   if (s.size() != 16) return false;
@@ -58,10 +59,17 @@ std::string Dump(const json& doc) {
   return doc.dump(2, ' ', false, json::error_handler_t::replace) + "\n";
 }
 
-// parse, refusing duplicate keys (nlohmann would keep the last one silently)
+// parse, refusing duplicate keys (nlohmann would keep the last one silently) and nesting deeper
+// than any table has: nlohmann copies and prints values recursively, so a file nested 100,000
+// levels deep would overflow the stack
 json ParseStrict(const std::string& path, const std::string& text) {
   std::vector<std::set<std::string>> open_objects;
-  auto check_keys = [&](int, json::parse_event_t event, json& parsed) {
+  auto check_keys = [&](int depth, json::parse_event_t event, json& parsed) {
+    if ((event == json::parse_event_t::object_start || event == json::parse_event_t::array_start) &&
+        depth >= kMaxTableDepth) {
+      throw InputError(path + ": JSON nested deeper than " + std::to_string(kMaxTableDepth) +
+                       " levels (expected a kicklab table, which nests a few levels)");
+    }
     if (event == json::parse_event_t::object_start) {
       open_objects.emplace_back();
     } else if (event == json::parse_event_t::object_end) {
@@ -148,7 +156,7 @@ bool IsSidecarName(const std::string& name) {
 // the sidecar the JSON at json_path names now, if any; best effort, for clean-up only
 std::string CurrentSidecarName(const std::string& json_path) {
   try {
-    json doc = json::parse(ReadFile(json_path));
+    json doc = ParseStrict(json_path, ReadFile(json_path));
     std::string name = doc.at("payload").at("q_table").at("file").get<std::string>();
     return IsSidecarName(name) ? name : "";
   } catch (const std::exception&) {
@@ -165,6 +173,11 @@ void WriteWithSidecar(const std::string& json_path, const TableHeader& header, j
   const std::string old_sidecar = CurrentSidecarName(json_path);
   std::string new_sidecar;
   if (table != nullptr) {
+    // a writer killed mid-write left a temp file under a checksum name that may never come again
+    const std::string stem = JsonStem(json_path) + ".";
+    RemoveStaleTempFiles(std::filesystem::path(json_path).parent_path().string(), [&](const std::string& target) {
+      return target.starts_with(stem) && target.ends_with(".qtab");
+    });
     std::string bytes = EncodeSidecar(*table);
     const std::string checksum = HexU64(GetU64(bytes, bytes.size() - kSidecarTrailerBytes));
     // named by its checksum, so writing it never touches the sidecar the current JSON names
@@ -285,31 +298,41 @@ void WriteTable(const std::string& path, const TableHeader& header, const json& 
   WriteFileAtomically(path, Dump(doc));
 }
 
-Table ReadTable(const std::string& path, TableKind expected_kind) {
-  const json doc = ParseStrict(path, ReadFile(path));
-  StrictObject root(doc, path, "");
-  // format and version first: a newer file may legitimately have fields this program does not know
+namespace {
+// the format, version and kind checks every reader starts with
+TableKind CheckFormatAndKind(StrictObject& root) {
   const std::string format = root.String("format");
   if (format != kTableFormatName) {
     root.Fail("format", "expected \"" + std::string(kTableFormatName) + "\", got \"" + format +
                             "\" (not a kicklab table file)");
   }
-  Table table;
   const std::int64_t version = root.Integer("format_version");
   if (version != kTableFormatVersion) {
     root.Fail("format_version", "version " + std::to_string(version) + " is not supported (this program reads version " +
                                     std::to_string(kTableFormatVersion) + ")");
   }
-  table.header.format_version = static_cast<int>(version);
   const std::string kind = root.String("kind");
-  bool known_kind = false;
   for (TableKind k : kAllKinds) {
-    if (kind == KindName(k)) {
-      table.header.kind = k;
-      known_kind = true;
-    }
+    if (kind == KindName(k)) return k;
   }
-  if (!known_kind) root.Fail("kind", "expected one of phase1, policy, report, checkpoint, got \"" + kind + "\"");
+  root.Fail("kind", "expected one of phase1, policy, report, checkpoint, got \"" + kind + "\"");
+}
+}  // namespace
+
+TableKind PeekTableKind(const std::string& path) {
+  const json doc = ParseStrict(path, ReadFile(path));
+  StrictObject root(doc, path, "");
+  return CheckFormatAndKind(root);
+}
+
+Table ReadTable(const std::string& path, TableKind expected_kind) {
+  const json doc = ParseStrict(path, ReadFile(path));
+  StrictObject root(doc, path, "");
+  // format and version first: a newer file may legitimately have fields this program does not know
+  Table table;
+  table.header.format_version = kTableFormatVersion;
+  table.header.kind = CheckFormatAndKind(root);
+  const std::string kind(KindName(table.header.kind));
   if (table.header.kind != expected_kind) {
     root.Fail("kind", "expected a " + std::string(KindName(expected_kind)) + " table, got a " + kind + " table");
   }

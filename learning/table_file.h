@@ -65,6 +65,8 @@ void WriteTable(const std::string& path, const TableHeader& header, const nlohma
 // "format", unsupported format_version, wrong kind, missing, unknown or mistyped header fields.
 // The physics fingerprint is returned, not compared (regress loads tables made with other physics).
 Table ReadTable(const std::string& path, TableKind expected_kind);
+// the kind of the table file at path, after the same format and version checks as ReadTable
+TableKind PeekTableKind(const std::string& path);
 
 // Throws InputError if the table was made with other physics than expected_fingerprint.
 void RequireFingerprint(const std::string& path, const TableHeader& header,

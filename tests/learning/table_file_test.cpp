@@ -477,3 +477,39 @@ TEST_F(TableFileTest, FullSizeGridRoundTrip) {
 
 }  // namespace
 }  // namespace learning
+
+namespace learning {
+namespace {
+
+// issue 14: 150,000 levels of nesting (300 KB) overflowed the stack in every table reader
+// (nlohmann copies and prints recursively); now refused at depth 64, in every kind and in a policy
+TEST_F(TableFileTest, DeeplyNestedJsonIsRefusedNotAStackOverflow) {
+  const std::string path = Path("deep.json");
+  WriteTable(path, MakeHeader(TableKind::kPhase1), TrickyPayload());
+  std::string text = ReadFile(path);
+  const std::string deep = std::string(150000, '[') + std::string(150000, ']');
+  text.replace(text.find("\"kick stand\""), 12, deep);
+  WriteFileAtomically(path, text);
+  for (TableKind kind : {TableKind::kPhase1, TableKind::kReport}) {
+    EXPECT_TRUE(Says(ErrorOf([&] { ReadTable(path, kind); }), {path, "nested deeper than 64 levels"}));
+  }
+  EXPECT_TRUE(Says(ErrorOf([&] { PeekTableKind(path); }), {path, "nested deeper than 64 levels"}));
+  EXPECT_TRUE(Says(ErrorOf([&] { ReadQTableFile(path, 3, 4); }), {path, "nested deeper than 64 levels"}));
+  EXPECT_TRUE(Says(ErrorOf([&] { ReadCheckpoint(path, 3, 4); }), {path, "nested deeper than 64 levels"}));
+  // objects count too; 60 levels (a deep but legal payload) still read
+  text = ReadFile(path);
+  std::string objects;
+  for (int i = 0; i < 100; ++i) objects += "{\"a\":";
+  objects += "1" + std::string(100, '}');
+  text.replace(text.find(deep), deep.size(), objects);
+  WriteFileAtomically(path, text);
+  EXPECT_TRUE(Says(ErrorOf([&] { ReadTable(path, TableKind::kPhase1); }), {"nested deeper than 64 levels"}));
+  json legal = 1;
+  for (int i = 0; i < 60; ++i) legal = json::array({legal});
+  WriteTable(path, MakeHeader(TableKind::kPhase1), {{"deep", legal}});
+  EXPECT_EQ(ReadTable(path, TableKind::kPhase1).payload["deep"], legal);
+  EXPECT_EQ(PeekTableKind(path), TableKind::kPhase1);
+}
+
+}  // namespace
+}  // namespace learning
