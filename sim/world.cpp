@@ -3,10 +3,13 @@
 #include <ode/ode.h>
 
 #include <cmath>
+#include <cstdarg>
+#include <cstdio>
 #include <cstring>
 #include <deque>
 #include <mutex>
 #include <stdexcept>
+#include <string>
 
 #include "sim/contact_surfaces.h"
 #include "sim/self_collision.h"
@@ -16,9 +19,33 @@ namespace {
 
 constexpr int kMaxContactsPerPair = 16;  // storage; PhysicsSpec limits the count actually used
 
+std::string OdeText(const char* kind, int num, const char* msg, va_list ap) {
+  char text[512];
+  std::vsnprintf(text, sizeof text, msg, ap);
+  return std::string("ODE ") + kind + " " + std::to_string(num) + ": " + text;
+}
+
+// ODE's default error and debug handlers abort the process; an ODE fault (a degenerate pose or
+// speed that got past the input checks) becomes an exception the command reports instead
+[[noreturn]] void OdeError(int num, const char* msg, va_list ap) {
+  throw std::runtime_error(OdeText("error", num, msg, ap) + " (numerical fault in the simulation)");
+}
+[[noreturn]] void OdeDebug(int num, const char* msg, va_list ap) {
+  throw std::runtime_error(OdeText("internal error", num, msg, ap) + " (numerical fault in the simulation)");
+}
+// a warning: on stderr, never on stdout where the JSON goes
+void OdeMessage(int num, const char* msg, va_list ap) {
+  std::fprintf(stderr, "kicklab: %s\n", OdeText("message", num, msg, ap).c_str());
+}
+
 void InitOdeOnce() {
   static std::once_flag once;
-  std::call_once(once, [] { dInitODE2(0); });
+  std::call_once(once, [] {
+    dSetErrorHandler(OdeError);
+    dSetDebugHandler(OdeDebug);
+    dSetMessageHandler(OdeMessage);
+    dInitODE2(0);
+  });
 }
 
 // what a geom is, for the collision callback

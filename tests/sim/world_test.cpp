@@ -217,3 +217,23 @@ TEST(WorldTest, AbsurdBallVelocityIntoARobotIsReportedNotFatal) {
 
 }  // namespace
 }  // namespace sim
+
+namespace sim {
+namespace {
+
+// issue 14: ODE's default handlers abort the process on a fault (here its assertion
+// !bSafeNormalize4Fault on a NaN orientation, what `kick --radius 0 --offset 0` once reached); the
+// world installs handlers that turn it into an exception naming ODE
+TEST(WorldTest, AnOdeFaultIsAnExceptionNotAnAbort) {
+  auto world = MakeDefaultWorld(1);
+  try {
+    world->PlaceRobot(0, 0.0, 0.0, std::nan(""));
+    ADD_FAILURE() << "ODE accepted a NaN orientation";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("ODE "), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("numerical fault in the simulation"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace sim
