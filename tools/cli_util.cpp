@@ -4,6 +4,7 @@
 #include <cstdlib>
 
 #include "robot_models/input_error.h"
+#include "sim/input_bounds.h"
 
 namespace tools {
 
@@ -35,9 +36,25 @@ double RequireFinite(const std::string& flag, double v) {
   return v;
 }
 
+std::vector<double> CheckKickFlags(const KickFlags& f) {
+  const auto ball = ParseNumberList("--ball", f.ball, 2);
+  sim::CheckBallOnField("--ball", ball[0], ball[1]);
+  sim::CheckRadius("--radius", f.radius);
+  sim::CheckOffset("--offset", f.offset);
+  sim::CheckKickAngle("--angle", f.angle);
+  return ball;
+}
+
 }  // namespace tools
 
+#include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+
+#include "learning/atomic_file.h"
 
 namespace tools {
 void RequireWritableFolder(const std::string& flag, const std::string& path) {
@@ -46,6 +63,19 @@ void RequireWritableFolder(const std::string& flag, const std::string& path) {
   if (path.empty() || path.back() == '/' || access(folder.c_str(), W_OK) != 0)
     throw robot_models::InputError(flag + ": '" + path + "': expected a file in an existing, "
                                    "writable folder");
+  struct stat st {};
+  if (stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode))
+    throw robot_models::InputError(flag + ": '" + path + "': is a folder or a device; expected a "
+                                   "regular file (new or to be replaced)");
+  // access() says yes for /proc and /sys, where no file can be made: create and remove the
+  // temporary file the atomic write will use
+  const std::string probe = learning::TempPathFor(path);
+  const int fd = open(probe.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC, 0644);
+  if (fd < 0)
+    throw robot_models::InputError(flag + ": '" + path + "': cannot create a file in " + folder +
+                                   " (" + std::strerror(errno) + "); expected a writable folder");
+  close(fd);
+  unlink(probe.c_str());
 }
 void AddKickFlags(CLI::App* cmd, KickFlags& f) {
   cmd->add_option("--skill", f.skill, "ut | fast | FILE.skl (default ut)");

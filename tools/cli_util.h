@@ -21,6 +21,9 @@ struct KickFlags {
   std::string goalie = "none";
 };
 void AddKickFlags(CLI::App* cmd, KickFlags& flags);
+// InputError naming the flag unless radius, offset, angle and ball are within sim/input_bounds.h;
+// returns the ball position
+std::vector<double> CheckKickFlags(const KickFlags& flags);
 
 }  // namespace tools
 

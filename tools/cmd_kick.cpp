@@ -26,7 +26,7 @@ void Run(const KickOptions& o) {
   ctx_opts.goalie = sim::ParseGoalieMode(o.goalie);
   ctx_opts.wind_up_cache = o.cached;
   sim::KickContext ctx(ctx_opts);
-  const auto ball = ParseNumberList("--ball", o.ball, 2);
+  const auto ball = CheckKickFlags(o);
   std::vector<sim::KickScenario> scenarios;
   for (int t = 0; t < o.trials; ++t) {
     sim::KickScenario s;

@@ -115,7 +115,7 @@ void RunKick(const KickRenderOptions& o) {
     for (const std::string& n : names) valid += (valid.empty() ? "" : ", ") + n;
     throw InputError("--camera: '" + o.camera + "': expected one of " + valid);
   }
-  const auto ball = ParseNumberList("--ball", o.ball, 2);
+  const auto ball = CheckKickFlags(o);
   Stand stand;
   stand.radius_m = RequireFinite("--radius", o.radius);
   stand.offset_m = RequireFinite("--offset", o.offset);

@@ -5,6 +5,7 @@
 
 #include "learning/atomic_file.h"
 #include "robot_models/input_error.h"
+#include "sim/input_bounds.h"
 #include "sim/scenarios.h"
 #include "tools/cli_util.h"
 #include "tools/commands.h"
@@ -23,10 +24,13 @@ struct BallOptions {
 void RunBall(const BallOptions& o) {
   const auto p = ParseNumberList("--pos", o.pos, 2);
   const auto v = ParseNumberList("--vel", o.vel, 3);
+  sim::CheckBallOnField("--pos", p[0], p[1]);
+  sim::CheckBallSpeed("--vel", v[0], v[1], v[2]);
+  sim::CheckRollSeconds("--max-s", o.max_s);
+  sim::CheckRestSpeed("--rest-speed", o.rest_speed);
   auto world = sim::MakeDefaultWorld(0);
   const sim::BallRollResult r =
-      sim::RunBallRoll(*world, {p[0], p[1]}, {v[0], v[1], v[2]}, RequireFinite("--max-s", o.max_s),
-                       RequireFinite("--rest-speed", o.rest_speed));
+      sim::RunBallRoll(*world, {p[0], p[1]}, {v[0], v[1], v[2]}, o.max_s, o.rest_speed);
   if (!o.csv.empty()) {
     std::ostringstream csv;
     csv.precision(9);
@@ -39,7 +43,11 @@ void RunBall(const BallOptions& o) {
     }
     learning::WriteFileAtomically(o.csv, csv.str());
   }
-  const char* outcome = r.outcome == sim::BallZone::kInPlay ? "rest" : sim::BallZoneName(r.outcome);
+  // in play and still rolling when --max-s ran out: not at rest
+  const bool rolling = r.velocities.back().norm() >= o.rest_speed;
+  const char* outcome = r.outcome != sim::BallZone::kInPlay ? sim::BallZoneName(r.outcome)
+                        : rolling                          ? "time_limit"
+                                                           : "rest";
   if (r.status != sim::StepStatus::kOk) outcome = "invalid";
   const nlohmann::json j = {{"distance_m", r.distance_m},
                             {"time_to_rest_s", r.time_to_rest_s},
@@ -84,8 +92,8 @@ void AddSimulateCommand(CLI::App& app) {
   b->add_option("--pos", ball->pos, "launch point X,Y in m (default 0,0)");
   b->add_option("--vel", ball->vel, "launch velocity VX,VY,VZ in m/s")->required();
   b->add_option("--csv", ball->csv, "write one row per cycle: t_s,x_m,y_m,z_m,vx,vy,vz");
-  b->add_option("--max-s", ball->max_s, "time limit in s (default 60)");
-  b->add_option("--rest-speed", ball->rest_speed, "speed in m/s below which the ball is at rest (default 0.001)");
+  b->add_option("--max-s", ball->max_s, "time limit in s, (0, 600] (default 60); outcome time_limit if the ball still rolls then");
+  b->add_option("--rest-speed", ball->rest_speed, "speed in m/s below which the ball is at rest, (0, 1] (default 0.001)");
   b->callback([ball] { RunBall(*ball); });
   auto stand = std::make_shared<StandOptions>();
   auto* s = cmd->add_subcommand("stand", "a Nao type 4 at (-1, 0) facing +x, every joint commanded 0");

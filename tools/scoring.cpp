@@ -4,6 +4,7 @@
 
 #include "learning/table_file.h"
 #include "robot_models/input_error.h"
+#include "sim/input_bounds.h"
 #include "tools/cli_util.h"
 
 namespace tools {
@@ -17,9 +18,8 @@ Stand ReadStand(const std::string& path) {
   s.offset_m = payload.Number("offset_m");
   s.skill = config.String("skill");
   s.fingerprint = t.header.physics_fingerprint;
-  if (s.radius_m <= 0 || s.radius_m > 1 || s.offset_m < -0.5 || s.offset_m > 0.5)
-    throw robot_models::InputError(path + ": field payload.radius_m/offset_m: expected a stand "
-                                   "within 1 m of the ball");
+  sim::CheckRadius(path + ": field payload.radius_m", s.radius_m);
+  sim::CheckOffset(path + ": field payload.offset_m", s.offset_m);
   return s;
 }
 
