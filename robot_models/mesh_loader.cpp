@@ -4,12 +4,15 @@
 #include <assimp/scene.h>
 
 #include <assimp/Importer.hpp>
+#include <cmath>
 #include <filesystem>
 
 #include "robot_models/input_error.h"
 
 namespace robot_models {
 namespace {
+
+constexpr double kMaxMeshCoordinate = 1000;
 
 // walks the node tree so meshes placed by node transforms land where the file puts them
 void AppendNode(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent,
@@ -53,6 +56,15 @@ std::shared_ptr<const TriangleMesh> LoadTriangleMesh(const std::string& mesh_pat
                      "' (expected a triangle mesh): " + importer.GetErrorString());
   auto mesh = std::make_shared<TriangleMesh>();
   AppendNode(*scene, *scene->mRootNode, aiMatrix4x4(), *mesh);
+  // assimp reads "nan" as a coordinate; a mesh is drawn at robot scale, metres at most
+  for (std::size_t v = 0; v < mesh->positions.size(); ++v) {
+    const auto& p = mesh->positions[v];
+    if (!(std::abs(p.x()) <= kMaxMeshCoordinate && std::abs(p.y()) <= kMaxMeshCoordinate &&
+          std::abs(p.z()) <= kMaxMeshCoordinate))
+      throw InputError(context + ": mesh file '" + mesh_path + "': vertex " + std::to_string(v) +
+                       " is not a finite point within " + std::to_string(int(kMaxMeshCoordinate)) +
+                       " of the origin (expected finite coordinates)");
+  }
   if (mesh->indices.empty())
     throw InputError(context + ": mesh file '" + mesh_path +
                      "' holds no triangles (expected a triangle mesh)");

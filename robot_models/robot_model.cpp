@@ -7,7 +7,6 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <functional>
 #include <map>
 #include <sstream>
 
@@ -96,19 +95,32 @@ class Loader {
     model.source_path = path_;
 
     // bodies parents-first: depth-first from the root, children in joint file order
+    std::map<std::string, std::vector<std::string>> children;  // in joint file order
+    for (const OutlineJoint& j : outline_.joints) children[j.parent].push_back(j.child);
     std::vector<std::string> order;
-    std::function<void(const std::string&)> visit = [&](const std::string& link) {
+    std::vector<std::string> todo = {outline_.links[outline_.root_link].name};
+    while (!todo.empty()) {  // depth first, without recursion
+      const std::string link = todo.back();
+      todo.pop_back();
       order.push_back(link);
-      for (const OutlineJoint& j : outline_.joints)
-        if (j.parent == link) visit(j.child);
-    };
-    visit(outline_.links[outline_.root_link].name);
+      const auto& kids = children[link];
+      for (auto k = kids.rbegin(); k != kids.rend(); ++k) todo.push_back(*k);
+    }
 
     std::map<std::string, int> body_index;
     std::map<std::string, Eigen::Isometry3d> X_ML;  // link frames in M at the zero pose
     for (const std::string& name : order) {
       const urdf::Link& link = *urdf_.getLink(name);
       const std::string where = Where(path_, outline_.LinkLine(name)) + ": link '" + name + "'";
+      // urdfdom drops an element it cannot read and carries on: refuse instead
+      const OutlineLink& outline = OutlineOf(name);
+      if (link.collision_array.size() != outline.collision_capsules.size() ||
+          link.visual_array.size() != static_cast<std::size_t>(outline.visuals))
+        throw InputError(where + ": urdfdom kept " + std::to_string(link.collision_array.size()) +
+                         " of " + std::to_string(outline.collision_capsules.size()) + " <collision> and " +
+                         std::to_string(link.visual_array.size()) + " of " +
+                         std::to_string(outline.visuals) + " <visual> elements (expected every one "
+                         "to be readable)");
       if (!link.inertial)
         throw InputError(where +
                          ": has no <inertial> (expected <inertial> with <mass> and "
@@ -323,6 +335,10 @@ RobotModel LoadRobotModel(const std::string& urdf_path) {
     if (!urdf)
       throw InputError(urdf_path + ": urdfdom cannot read the robot (expected a valid URDF): " +
                        (capture.errors().empty() ? "no reason given" : capture.errors()));
+    // an error logged on success means urdfdom skipped something it could not read
+    if (!capture.errors().empty())
+      throw InputError(urdf_path + ": urdfdom skipped part of the robot (expected a valid URDF): " +
+                       capture.errors());
   }
   return Loader(urdf_path, outline, *urdf).Build();
 }

@@ -7,6 +7,7 @@
 #include <map>
 
 #include "robot_models/input_error.h"
+#include "robot_models/urdf_values.h"
 
 namespace robot_models {
 namespace {
@@ -51,6 +52,8 @@ OutlineLink ReadLink(const std::string& path, const tinyxml2::XMLElement* e) {
     }
     link.collision_capsules.push_back(capsule);
   }
+  for (const tinyxml2::XMLElement* v = e->FirstChildElement("visual"); v; v = v->NextSiblingElement("visual"))
+    ++link.visuals;
   return link;
 }
 
@@ -104,6 +107,7 @@ UrdfOutline ReadUrdfOutline(const std::string& path, const std::string& text) {
   const tinyxml2::XMLElement* robot = doc.RootElement();
   if (!robot || std::strcmp(robot->Name(), "robot") != 0)
     Fail(path, robot ? robot->GetLineNum() : 0, "expected a <robot> root element");
+  CheckUrdfValues(path, *robot);
 
   UrdfOutline out;
   std::map<std::string, int> link_index;
@@ -145,12 +149,11 @@ UrdfOutline ReadUrdfOutline(const std::string& path, const std::string& text) {
     Fail(path, robot->GetLineNum(), "no root link: every link is a child (the joints form a loop)");
   if (roots.size() > 1) {
     // a root that no joint touches is an unconnected body; otherwise there are two trees
+    std::map<std::string, bool> is_parent;
+    for (const OutlineJoint& j : out.joints) is_parent[j.parent] = true;
     std::vector<int> isolated;
-    for (int r : roots) {
-      bool in_joint = false;
-      for (const OutlineJoint& j : out.joints) in_joint = in_joint || j.parent == out.links[r].name;
-      if (!in_joint) isolated.push_back(r);
-    }
+    for (int r : roots)
+      if (!is_parent.count(out.links[r].name)) isolated.push_back(r);
     if (!isolated.empty()) {
       const int r = isolated.size() == roots.size() ? roots[1] : isolated[0];
       Fail(path, out.links[r].line,
@@ -163,15 +166,18 @@ UrdfOutline ReadUrdfOutline(const std::string& path, const std::string& text) {
   }
   out.root_link = roots[0];
 
-  // with one root and one parent per link, a link not reached from the root sits on a loop
+  // with one root and one parent per link, a link not reached from the root sits on a loop; a
+  // walk over the children lists is linear in the links whatever order the file lists them in
+  std::vector<std::vector<int>> children(out.links.size());
+  for (const OutlineJoint& j : out.joints) children[link_index[j.parent]].push_back(link_index[j.child]);
   std::vector<bool> reached(out.links.size(), false);
+  std::vector<int> todo = {out.root_link};
   reached[out.root_link] = true;
-  for (bool grew = true; grew;) {
-    grew = false;
-    for (const OutlineJoint& j : out.joints) {
-      const int p = link_index[j.parent], c = link_index[j.child];
-      if (reached[p] && !reached[c]) reached[c] = grew = true;
-    }
+  while (!todo.empty()) {
+    const int l = todo.back();
+    todo.pop_back();
+    for (int c : children[l])
+      if (!reached[c]) reached[c] = true, todo.push_back(c);
   }
   for (size_t i = 0; i < out.links.size(); ++i)
     if (!reached[i])

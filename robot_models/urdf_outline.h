@@ -29,6 +29,7 @@ struct OutlineLink {
   int line = 0;
   // one entry per <collision> in file order (urdfdom keeps that order in collision_array)
   std::vector<std::optional<OutlineCapsule>> collision_capsules;
+  int visuals = 0;  // <visual> elements (urdfdom must keep them all)
 };
 
 struct OutlineJoint {
