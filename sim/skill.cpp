@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <numbers>
@@ -23,8 +24,14 @@ using robot_models::InputError;
 constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 // a target this close beyond a limit is the limit itself (degree → radian rounding, e.g. llj4 -130)
 constexpr double kLimitToleranceRad = 1e-9;
-// keeps cycle sums far from int overflow; 1e6 cycles is 5.5 hours of skill
-constexpr int kMaxFrameCycles = 1000000;
+// a whole skill lasts at most 1500 cycles (30 s; ut lasts 244): every kick simulates its skill
+// and the wind-up cache keeps a pose per cycle, so a longer one is a hang, not a kick; it also keeps
+// cycle sums far from int overflow
+constexpr int kMaxSkillCycles = 1500;
+// PD gain scales above this make the controller's torque command meaningless (ut uses 12.8)
+constexpr double kMaxGainScale = 100.0;
+// a .skl file is a few KB; refuse what cannot be one before reading it all
+constexpr std::uintmax_t kMaxSkillFileBytes = 1 << 20;
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 std::string FormatDeg(double rad) {
@@ -206,14 +213,17 @@ class Parser {
     int cycles = 0;
     auto [end, ec] = std::from_chars(length.data(), length.data() + length.size(), cycles);
     if (ec == std::errc::result_out_of_range) {
-      cycles = length[0] == '-' ? 0 : kMaxFrameCycles + 1;
+      cycles = length[0] == '-' ? 0 : kMaxSkillCycles + 1;
     } else if (ec != std::errc() || end != length.data() + length.size()) {
       Fail("frame length '" + length + "' is not a whole number; expected cycles, an integer >= 1");
     }
     if (cycles < 1) Fail("frame length " + length + " must be at least 1 cycle");
-    if (cycles > kMaxFrameCycles) {
-      Fail("frame length " + length + " is too long; expected at most " +
-           std::to_string(kMaxFrameCycles) + " cycles");
+    int before = 0;
+    for (const SkillFrame& f : skill_.frames) before += f.cycles;
+    if (cycles > kMaxSkillCycles - before) {
+      Fail("frame length " + length + " makes the skill too long: " + std::to_string(before) +
+           " cycles before this frame; expected at most " + std::to_string(kMaxSkillCycles) +
+           " cycles (30 s) in all");
     }
     frame_.cycles = cycles;
     bool start = false;
@@ -246,6 +256,8 @@ class Parser {
       int j = all ? -1 : Joint(words[i]);
       double factor = Number(words[i + 1], "the gain scale of " + words[i]);
       if (factor <= 0) Fail("gain scale " + words[i + 1] + " for " + words[i] + " must be > 0");
+      if (factor > kMaxGainScale)
+        Fail("gain scale " + words[i + 1] + " for " + words[i] + " is too large; expected a factor in (0, 100]");
       if (all) {
         scales_.assign(n_, factor);
         continue;
@@ -360,6 +372,14 @@ Skill ParseSkill(const std::string& text, const std::string& source_name,
 }
 
 Skill LoadSkill(const std::string& path, const robot_models::RobotModel& model) {
+  std::error_code ec;
+  // a folder or a device would read as an empty or endless skill
+  const bool regular = std::filesystem::is_regular_file(path, ec);
+  if (!regular && std::filesystem::exists(path, ec))
+    throw InputError(path + ": not a regular file; expected a readable .skl file");
+  if (regular && std::filesystem::file_size(path, ec) > kMaxSkillFileBytes)
+    throw InputError(path + ": skill file larger than " + std::to_string(kMaxSkillFileBytes) +
+                     " bytes; expected a .skl file of a few KB");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path + ": cannot open skill file; expected a readable .skl file");
   std::ostringstream text;

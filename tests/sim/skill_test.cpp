@@ -500,3 +500,61 @@ TEST(SkillTest, MirrorRejectsTargetsOutsideThePartnersLimits) {
 
 }  // namespace
 }  // namespace sim
+
+namespace sim {
+namespace {
+
+// issue 14: what a skill may ask for is bounded, so a long or wild skill is refused, not a hang
+const char* kSmallHead = "skill s\nkicking_foot left\nframe a 1\n  llj2 6 llj3 37 rlj2 0 rlj3 37\n";
+
+std::string ParseError(const std::string& text) {
+  try {
+    ParseSkill(text, "inline.skl", SmallModel());
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "(parsed)";
+}
+
+TEST(SkillBounds, TotalLengthIsAtMost1500Cycles) {
+  // a 10^6-cycle pre-stance passed the old per-frame cap and hung kick and phase1
+  EXPECT_NE(ParseError(std::string(kSmallHead) + "frame pre 1000000\nframe k 1 start\n")
+                .find("inline.skl:5: frame length 1000000 makes the skill too long: 1 cycles before this "
+                      "frame; expected at most 1500 cycles"),
+            std::string::npos)
+      << ParseError(std::string(kSmallHead) + "frame pre 1000000\nframe k 1 start\n");
+  // many frames each within the cap overflowed int in the total
+  std::string many = kSmallHead;
+  for (int f = 0; f < 3000; ++f) many += "frame f" + std::to_string(f) + " 1" + (f == 0 ? " start" : "") + "\n";
+  EXPECT_NE(ParseError(many).find("expected at most 1500 cycles"), std::string::npos) << ParseError(many);
+  // exactly 1500 is fine
+  const Skill ok = ParseSkill(std::string(kSmallHead) + "frame k 1499 start\n", "inline.skl", SmallModel());
+  EXPECT_EQ(ok.TotalCycles(), 1500);
+  EXPECT_NE(ParseError(std::string(kSmallHead) + "frame k 99999999999999999999 start\n").find("at most 1500"),
+            std::string::npos);
+}
+
+TEST(SkillBounds, GainScaleIsAtMost100) {
+  const std::string msg = ParseError(std::string(kSmallHead) + "frame k 1 start\n  scale llj3 1e300\n");
+  EXPECT_NE(msg.find("inline.skl:6: gain scale 1e300 for llj3 is too large; expected a factor in (0, 100]"),
+            std::string::npos) << msg;
+  EXPECT_NE(ParseError(std::string(kSmallHead) + "frame k 1 start\n  scale all 100.5\n").find("(0, 100]"),
+            std::string::npos);
+  EXPECT_EQ(ParseError(std::string(kSmallHead) + "frame k 1 start\n  scale all 100\n"), "(parsed)");
+}
+
+TEST(SkillBounds, AFolderOrADeviceIsNotASkillFile) {
+  for (const std::string& path : std::vector<std::string>{kData, "/dev/zero"}) {
+    try {
+      LoadSkill(path, SmallModel());
+      ADD_FAILURE() << path << " loaded";
+    } catch (const InputError& e) {
+      // was "empty skill file" for a folder; /dev/zero read forever
+      EXPECT_NE(std::string(e.what()).find(path + ": not a regular file; expected a readable .skl file"),
+                std::string::npos) << e.what();
+    }
+  }
+}
+
+}  // namespace
+}  // namespace sim
