@@ -89,7 +89,7 @@ void Run(const Phase2Options& o) {
 
   const std::string checkpoint = o.out + ".checkpoint.json";
   learning::QLearner learner =
-      o.resume ? ReadLearnerCheckpoint(checkpoint, config)
+      o.resume ? ReadLearnerCheckpoint(checkpoint, config, o.seed)
                : learning::QLearner(cfg, grid, blocks, o.seed);
   const auto t0 = std::chrono::steady_clock::now();
   const std::int64_t at_start = learner.EpisodesCompleted();

@@ -2,6 +2,7 @@
 
 #include "learning/kick_actions.h"
 #include "robot_models/input_error.h"
+#include "sim/input_bounds.h"
 
 namespace tools {
 
@@ -44,6 +45,8 @@ Policy ReadPolicy(const std::string& path) {
   learning::StrictObject payload(p.payload, path, "payload");
   p.stand.radius_m = payload.Number("radius_m");
   p.stand.offset_m = payload.Number("offset_m");
+  sim::CheckRadius(path + ": field payload.radius_m", p.stand.radius_m);
+  sim::CheckOffset(path + ": field payload.offset_m", p.stand.offset_m);
   p.stand.skill = payload.String("skill");
   for (double b : payload.Numbers("start_blocks")) {
     if (b < 0 || b >= grid.NumBlocks() || b != static_cast<int>(b))
@@ -93,74 +96,118 @@ void WriteLearnerCheckpoint(const std::string& path, const learning::QLearner& l
   learning::WriteCheckpoint(path, header, StateJson(s), &learner.Table());
 }
 
-learning::QLearner ReadLearnerCheckpoint(const std::string& path, const nlohmann::json& config) {
+namespace {
+// an int field read strictly (no fraction, no exponent, in range)
+int IntField(learning::StrictObject& o, std::string_view key, std::int64_t lo, std::int64_t hi) {
+  return static_cast<int>(o.Integer(key, lo, hi));
+}
+}  // namespace
+
+learning::QLearner ReadLearnerCheckpoint(const std::string& path, const nlohmann::json& config,
+                                         std::uint64_t seed) {
   const learning::FieldGrid grid;
   const learning::Checkpoint c =
       learning::ReadCheckpoint(path, grid.NumStates(), learning::kNumActions);
-  nlohmann::json stored = c.header.config, wanted = config;
-  stored.erase("episodes");
-  wanted.erase("episodes");
-  if (stored != wanted)
+  // a resumed run must be the run that made the checkpoint: its seed and every setting, the
+  // episode count included (its table would match no fresh run otherwise)
+  if (c.header.seed != seed)
+    throw robot_models::InputError(path + ": field created_by.seed: the checkpoint was made with seed " +
+                                   std::to_string(c.header.seed) + ", this run has --seed " +
+                                   std::to_string(seed) + " (expected the same seed to resume)");
+  if (c.header.config != config) {
+    std::string diff;
+    for (const auto& [key, value] : config.items()) {
+      const bool same = c.header.config.contains(key) && c.header.config.at(key) == value;
+      if (!same)
+        diff += (diff.empty() ? "" : "; ") + key + ": checkpoint " +
+                (c.header.config.contains(key) ? c.header.config.at(key).dump() : "(none)") +
+                ", this run " + value.dump();
+    }
+    for (const auto& [key, value] : c.header.config.items())
+      if (!config.contains(key)) diff += (diff.empty() ? "" : "; ") + key + ": checkpoint " + value.dump() + ", this run (none)";
     throw robot_models::InputError(path + ": field created_by.config: the checkpoint was made with "
-                                   "other settings than this run (" + stored.dump() + ")");
+                                   "other settings than this run (" + diff + "); expected the same "
+                                   "settings to resume");
+  }
   if (!c.table)
     throw robot_models::InputError(path + ": field payload.q_table: expected the Q-table sidecar");
-  learning::QLearnerState s;
+  learning::QLearnerState s = ReadLearnerState(path, config, c.payload);
+  s.num_states = c.table->NumStates();
+  s.num_actions = c.table->NumActions();
+  s.q = c.table->Values();
+  s.visits = c.table->VisitCounts();
   try {
-    const nlohmann::json& p = c.payload;
-    s.config.epsilon = config.at("epsilon").get<double>();
-    s.config.gamma = config.at("gamma").get<double>();
-    if (config.at("alpha").is_string()) {
-      if (config.at("alpha").get<std::string>() != "visits")
-        throw robot_models::InputError(path + ": field created_by.config.alpha: expected a number or \"visits\"");
-      s.config.alpha_by_visits = true;
-    } else {
-      s.config.alpha = config.at("alpha").get<double>();
-    }
-    s.config.initial_q = config.at("initial_q").get<double>();
-    s.config.start_mouth_q = config.at("start_mouth_q").get<double>();
-    s.config.batch_size = config.at("batch_size").get<int>();
-    s.config.max_kicks_per_episode = config.at("max_kicks_per_episode").get<int>();
-    s.seed = p.at("seed").get<std::uint64_t>();
-    s.grid_columns = grid.Columns();
-    s.grid_rows = grid.Rows();
-    s.grid_length = grid.Length();
-    s.grid_width = grid.Width();
-    s.start_blocks = p.at("start_blocks").get<std::vector<int>>();
-    s.num_states = c.table->NumStates();
-    s.num_actions = c.table->NumActions();
-    s.q = c.table->Values();
-    s.visits = c.table->VisitCounts();
-    s.next_episode = p.at("next_episode").get<std::int64_t>();
-    s.episodes_completed = p.at("episodes_completed").get<std::int64_t>();
-    s.goals = p.at("goals").get<std::int64_t>();
-    s.fails = p.at("fails").get<std::int64_t>();
-    s.capped = p.at("capped").get<std::int64_t>();
-    s.kicks = p.at("kicks").get<std::int64_t>();
-    s.rounds = p.at("rounds").get<std::int64_t>();
-    s.recent_goals = p.at("recent_goals").get<std::vector<std::uint8_t>>();
-    for (const auto& j : p.at("slots")) {
-      learning::QLearnerSlot sl;
-      sl.active = j.at("active").get<bool>();
-      sl.episode = j.at("episode").get<std::int64_t>();
-      sl.start_block = j.at("start_block").get<int>();
-      sl.kicks = j.at("kicks").get<int>();
-      sl.state = j.at("state").get<int>();
-      sl.ball_x = j.at("ball_x").get<double>();
-      sl.ball_y = j.at("ball_y").get<double>();
-      sl.pending_action = j.at("pending_action").get<int>();
-      const auto rng = j.at("rng").get<std::vector<std::uint64_t>>();
-      if (rng.size() != 4) throw std::runtime_error("rng: expected 4 state words");
-      for (int i = 0; i < 4; ++i) sl.rng[i] = rng[i];
-      s.slots.push_back(sl);
-    }
-    s.awaiting_outcomes = p.at("awaiting_outcomes").get<bool>();
-  } catch (const nlohmann::json::exception& e) {
-    throw robot_models::InputError(path + ": payload: " + e.what());
-  } catch (const std::runtime_error& e) {
+    return learning::QLearner::FromState(s);
+  } catch (const robot_models::InputError& e) {
     throw robot_models::InputError(path + ": payload: " + e.what());
   }
-  return learning::QLearner::FromState(s);
+}
+
+learning::QLearnerState ReadLearnerState(const std::string& path, const nlohmann::json& config,
+                                         const nlohmann::json& payload) {
+  const learning::FieldGrid grid;
+  learning::QLearnerState s;
+  learning::StrictObject cfg(config, path, "created_by.config");
+  s.config.epsilon = cfg.Number("epsilon");
+  s.config.gamma = cfg.Number("gamma");
+  if (cfg.Has("alpha") && config.at("alpha").is_string()) {
+    if (cfg.String("alpha") != "visits") cfg.Fail("alpha", "expected a number or \"visits\"");
+    s.config.alpha_by_visits = true;
+  } else {
+    s.config.alpha = cfg.Number("alpha");
+  }
+  s.config.initial_q = cfg.Number("initial_q");
+  s.config.start_mouth_q = cfg.Number("start_mouth_q");
+  s.config.batch_size = IntField(cfg, "batch_size", 1, 4096);
+  s.config.max_kicks_per_episode = IntField(cfg, "max_kicks_per_episode", 1, 100);
+
+  learning::StrictObject p(payload, path, "payload");
+  s.seed = p.Unsigned("seed");
+  s.grid_columns = grid.Columns();
+  s.grid_rows = grid.Rows();
+  s.grid_length = grid.Length();
+  s.grid_width = grid.Width();
+  for (double b : p.Numbers("start_blocks")) {
+    if (!(b >= 0 && b < grid.NumBlocks() && b == static_cast<int>(b)))
+      p.Fail("start_blocks", "expected block indices in [0, " + std::to_string(grid.NumBlocks()) + ")");
+    s.start_blocks.push_back(static_cast<int>(b));
+  }
+  constexpr std::int64_t kMaxCount = std::int64_t{1} << 62;
+  s.next_episode = p.Integer("next_episode", 0, kMaxCount);
+  s.episodes_completed = p.Integer("episodes_completed", 0, kMaxCount);
+  s.goals = p.Integer("goals", 0, kMaxCount);
+  s.fails = p.Integer("fails", 0, kMaxCount);
+  s.capped = p.Integer("capped", 0, kMaxCount);
+  s.kicks = p.Integer("kicks", 0, kMaxCount);
+  s.rounds = p.Integer("rounds", 0, kMaxCount);
+  for (double g : p.Numbers("recent_goals")) {
+    if (g != 0 && g != 1) p.Fail("recent_goals", "expected entries 0 or 1");
+    s.recent_goals.push_back(static_cast<std::uint8_t>(g));
+  }
+  for (learning::StrictObject& j : p.Objects("slots")) {
+    learning::QLearnerSlot sl;
+    sl.active = j.Bool("active");
+    sl.episode = j.Integer("episode", -1, kMaxCount);
+    sl.start_block = IntField(j, "start_block", -1, grid.NumStates() - 1);
+    sl.kicks = IntField(j, "kicks", 0, 100);
+    sl.state = IntField(j, "state", -1, grid.NumStates() - 1);
+    sl.ball_x = j.Number("ball_x");
+    sl.ball_y = j.Number("ball_y");
+    sl.pending_action = IntField(j, "pending_action", -1, learning::kNumActions - 1);
+    const nlohmann::json& rng = j.Any("rng");  // four unsigned 64-bit words
+    if (!rng.is_array() || rng.size() != 4)
+      j.Fail("rng", "expected 4 generator state words");
+    for (int i = 0; i < 4; ++i) {
+      if (!rng[i].is_number_unsigned())
+        j.Fail("rng[" + std::to_string(i) + "]", "expected an integer in [0, 2^64 - 1], got " + rng[i].dump());
+      sl.rng[i] = rng[i].get<std::uint64_t>();
+    }
+    j.RejectUnknownFields();
+    s.slots.push_back(sl);
+  }
+  s.awaiting_outcomes = p.Bool("awaiting_outcomes");
+  p.RejectUnknownFields();
+  return s;
 }
 
 }  // namespace tools

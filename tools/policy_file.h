@@ -27,7 +27,14 @@ Policy ReadPolicy(const std::string& path);
 
 void WriteLearnerCheckpoint(const std::string& path, const learning::QLearner& learner,
                             const learning::TableHeader& header);
-// the checkpoint's config must equal `config` except for the episode count
-learning::QLearner ReadLearnerCheckpoint(const std::string& path, const nlohmann::json& config);
+// the checkpoint's seed must be `seed` and its config must equal `config` (the episode count
+// included); the message names both values of each field that differs
+learning::QLearner ReadLearnerCheckpoint(const std::string& path, const nlohmann::json& config,
+                                         std::uint64_t seed);
+// the learner settings in `config` and the state in a checkpoint's `payload`, read strictly (every
+// field present, integers without fraction and in range, no unknown field); the Q-table is not
+// filled in. InputError naming `path` and the field.
+learning::QLearnerState ReadLearnerState(const std::string& path, const nlohmann::json& config,
+                                         const nlohmann::json& payload);
 
 }  // namespace tools
