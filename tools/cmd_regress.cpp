@@ -4,8 +4,10 @@
 #include <cstdio>
 
 #include "learning/atomic_file.h"
+#include "learning/field_grid.h"
 #include "learning/rng.h"
 #include "robot_models/input_error.h"
+#include "sim/input_bounds.h"
 #include "sim/kick_stats.h"
 #include "sim/physics_fingerprint.h"
 #include "tools/commands.h"
@@ -45,12 +47,16 @@ std::vector<Item> RegressPhase1(const std::string& path, const RegressOptions& o
   *fp_stored = t.header.physics_fingerprint;
   learning::StrictObject p(t.payload, path, "payload");
   learning::StrictObject at = p.Object("at_optimum");
-  const int stored_trials = static_cast<int>(at.Integer("trials"));
+  // phase1 --final-kicks is at most 100000
+  const int stored_trials = static_cast<int>(at.Integer("trials", 1, 100000));
+  const double radius = p.Number("radius_m"), offset = p.Number("offset_m");
+  sim::CheckRadius(path + ": field payload.radius_m", radius);
+  sim::CheckOffset(path + ": field payload.offset_m", offset);
   const int n = o.kicks > 0 ? o.kicks : stored_trials;
   std::vector<sim::KickScenario> s(n);
   for (int k = 0; k < n; ++k) {
-    s[k].radius_m = p.Number("radius_m");
-    s[k].offset_m = p.Number("offset_m");
+    s[k].radius_m = radius;
+    s[k].offset_m = offset;
     // the streams phase 1 measured its optimum with
     s[k].seed = learning::Rng::ForStream(t.header.seed, (1u << 20) + k).NextU64();
   }
@@ -71,13 +77,19 @@ std::vector<Item> RegressPolicy(const std::string& path, const RegressOptions& o
   std::vector<int> blocks;
   std::vector<double> stored;
   int kicks = 0;
+  const learning::FieldGrid grid;
   for (auto& e : p.Objects("evaluated")) {
-    blocks.push_back(static_cast<int>(e.Integer("block")));
+    blocks.push_back(static_cast<int>(e.Integer("block", 0, grid.NumBlocks() - 1)));
     stored.push_back(e.Number("success_rate"));
-    kicks = static_cast<int>(e.Integer("kicks"));
+    if (!(stored.back() >= 0 && stored.back() <= 100))
+      e.Fail("success_rate", "expected a percentage in [0, 100], got " + std::to_string(stored.back()));
+    kicks = static_cast<int>(e.Integer("kicks", 1, 100000));  // phase2 --eval-kicks
     e.Number("x");
     e.Number("y");
+    e.RejectUnknownFields();
   }
+  // an empty list would pass having checked nothing
+  if (blocks.empty()) p.Fail("evaluated", "expected at least one evaluated block, got none");
   const nlohmann::json now =
       EvaluateGreedy(ctx, policy.table, policy.stand, blocks, o.kicks > 0 ? o.kicks : kicks,
                      policy.header.seed, o.jobs);
@@ -92,18 +104,29 @@ std::vector<Item> RegressPolicy(const std::string& path, const RegressOptions& o
 }
 
 void Run(const RegressOptions& o) {
+  // CLI::Range lets NaN through (every comparison with it is false)
+  if (!(o.tolerance >= 0 && o.tolerance <= 100))
+    throw robot_models::InputError("--tolerance: " + std::to_string(o.tolerance) +
+                                   ": expected a relative tolerance in [0, 100]");
+  if (std::isnan(o.ball_drag))
+    throw robot_models::InputError("--ball-drag: nan: expected a drag in [0, 10] N per m/s");
   nlohmann::json report = nlohmann::json::array();
   bool all_within = true;
   for (const auto& path : o.tables) {
-    const nlohmann::json peek = nlohmann::json::parse(learning::ReadFile(path), nullptr, false);
-    if (peek.is_discarded() || !peek.is_object() || !peek.contains("kind") || !peek["kind"].is_string())
-      throw robot_models::InputError(path + ": field kind: expected a kicklab table (phase1 or policy)");
-    const std::string kind = peek["kind"].get<std::string>();
+    const std::string kind(learning::KindName(learning::PeekTableKind(path)));
     std::string fp_now, fp_stored;
     std::vector<Item> items;
-    if (kind == "phase1") items = RegressPhase1(path, o, &fp_now, &fp_stored);
-    else if (kind == "policy") items = RegressPolicy(path, o, &fp_now, &fp_stored);
-    else throw robot_models::InputError(path + ": field kind: '" + kind + "': regress takes phase1 and policy tables");
+    if (kind != "phase1" && kind != "policy")
+      throw robot_models::InputError(path + ": field kind: '" + kind + "': regress takes phase1 and policy tables");
+    try {
+      items = kind == "phase1" ? RegressPhase1(path, o, &fp_now, &fp_stored)
+                               : RegressPolicy(path, o, &fp_now, &fp_stored);
+    } catch (const robot_models::InputError&) {
+      throw;
+    } catch (const std::exception& e) {
+      // exit 1 means drift; a table the evaluator cannot run is bad input
+      throw robot_models::InputError(path + ": cannot be re-evaluated: " + e.what());
+    }
     const bool changed = fp_now != fp_stored;
     nlohmann::json entries = nlohmann::json::array();
     if (!o.json)
