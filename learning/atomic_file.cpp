@@ -1,6 +1,7 @@
 #include "learning/atomic_file.h"
 
 #include <fcntl.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -8,6 +9,7 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
+#include <functional>
 
 #include "robot_models/input_error.h"
 
@@ -36,6 +38,33 @@ bool WriteAll(int fd, std::string_view bytes) {
   return true;
 }
 
+// a temp file's target name and writer: ".NAME.tmp.PID" → NAME, PID; false for other names
+bool ParseTempName(const std::string& name, std::string* target, pid_t* pid) {
+  const std::size_t at = name.rfind(".tmp.");
+  if (name.size() < 2 || name[0] != '.' || at == std::string::npos || at < 2) return false;
+  const std::string digits = name.substr(at + 5);
+  if (digits.empty() || digits.size() > 9 || digits.find_first_not_of("0123456789") != std::string::npos)
+    return false;
+  *target = name.substr(1, at - 1);
+  *pid = static_cast<pid_t>(std::stol(digits));
+  return *pid > 0;
+}
+
+}  // namespace
+
+void RemoveStaleTempFiles(const std::string& folder, const std::function<bool(const std::string&)>& is_target) {
+  std::error_code ec;
+  std::filesystem::directory_iterator it(folder.empty() ? "." : folder, ec), end;
+  for (; !ec && it != end; it.increment(ec)) {
+    std::string target;
+    pid_t pid = 0;
+    if (!ParseTempName(it->path().filename().string(), &target, &pid) || !is_target(target)) continue;
+    // a live writer may be mid-write; a dead one's file is never renamed
+    if (pid != ::getpid() && ::kill(pid, 0) != 0 && errno == ESRCH) ::unlink(it->path().c_str());
+  }
+}
+
+namespace {
 }  // namespace
 
 std::string TempPathFor(const std::string& path) {
@@ -61,6 +90,9 @@ void WriteFileAtomically(const std::string& path, std::string_view bytes,
   if (std::filesystem::path(path).filename().empty()) {
     throw InputError(path + ": cannot write: not a file name");
   }
+  // a writer killed before its rename leaves .NAME.tmp.PID behind; the next writer of NAME removes it
+  const std::string name = std::filesystem::path(path).filename().string();
+  RemoveStaleTempFiles(FolderOf(path), [&](const std::string& target) { return target == name; });
   const std::string temp = TempPathFor(path);
   int fd = ::open(temp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
   if (fd < 0) {

@@ -22,6 +22,10 @@ bool FileWritesEnabled();
 
 // The temporary name WriteFileAtomically uses for path in this process.
 std::string TempPathFor(const std::string& path);
+// removes the temporary files in `folder` (".NAME.tmp.PID") whose NAME is_target accepts and whose
+// writer process is gone; a live writer's file is left alone. WriteFileAtomically calls it for its
+// own target; a writer of many names (the checksum-named Q-table sidecars) calls it for all of them.
+void RemoveStaleTempFiles(const std::string& folder, const std::function<bool(const std::string&)>& is_target);
 
 // Whole file as bytes; throws robot_models::InputError naming the path if it cannot be read.
 std::string ReadFile(const std::string& path);

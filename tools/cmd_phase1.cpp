@@ -37,8 +37,11 @@ std::vector<sim::KickScenario> Scenarios(const Eigen::Vector2d& x, int count, st
   return s;
 }
 
+std::string TracePath(const std::string& out) { return out.substr(0, out.rfind(".json")) + "_trace.csv"; }
+
 void Run(const Phase1Options& o) {
   RequireWritableFolder("--out", o.out);
+  RequireWritableFolder("--out (its trace)", TracePath(o.out));
   sim::KickContextOptions ctx_opts;
   ctx_opts.skill = o.skill;
   sim::KickContext ctx(ctx_opts);
@@ -76,7 +79,7 @@ void Run(const Phase1Options& o) {
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
 
-  const std::string trace_path = o.out.substr(0, o.out.rfind(".json")) + "_trace.csv";
+  const std::string trace_path = TracePath(o.out);
   learning::WriteFileAtomically(trace_path, learning::AnnealTraceCsv(result.trace));
   nlohmann::json config = ContextConfig(ctx_opts);
   config["iterations"] = o.iterations;

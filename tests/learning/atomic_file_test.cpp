@@ -127,9 +127,17 @@ TEST_F(AtomicFileTest, WriterKilledBeforeRenameLeavesOldFileIntact) {
   const std::string temp = Path(".policy.json.tmp." + std::to_string(child));
   EXPECT_EQ(ReadFile(temp), new_content);
 
-  // a later writer is not disturbed by the leftover
+  // a later writer is not disturbed by the leftover, and removes it (its writer is dead); a temp
+  // file of a live process (here: this one's parent) and one of another file are left alone
+  const std::string live = Path(".policy.json.tmp." + std::to_string(::getppid()));
+  const std::string other = Path(".report.json.tmp." + std::to_string(child));
+  WriteFileAtomically(live, "x");  // named like a temp file (written through its own temp)
+  WriteFileAtomically(other, "y");
   WriteFileAtomically(path, "newer\n");
   EXPECT_EQ(ReadFile(path), "newer\n");
+  EXPECT_FALSE(std::filesystem::exists(temp)) << "the dead writer's temp file is still there";
+  EXPECT_TRUE(std::filesystem::exists(live));
+  EXPECT_TRUE(std::filesystem::exists(other));
 }
 
 TEST_F(AtomicFileTest, ReadMissingFileNamesPath) {
