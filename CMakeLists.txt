@@ -23,6 +23,27 @@ find_package(CLI11 CONFIG QUIET)
 find_package(GTest REQUIRED)
 find_package(MPI COMPONENTS CXX QUIET)
 
+# Sanitizer build of everything (docs: tests/fuzz/README.md): ASan + UBSan, stopping at the first
+# report, with clang's float-cast-overflow check (GCC's UBSan lacks it). KICKLAB_FUZZ also builds
+# the libFuzzer targets in tests/fuzz (clang only) and instruments everything for coverage.
+option(KICKLAB_SANITIZE "build with ASan + UBSan (clang: also float-cast-overflow)" OFF)
+option(KICKLAB_FUZZ "build the libFuzzer targets in tests/fuzz (clang; implies KICKLAB_SANITIZE)" OFF)
+if(KICKLAB_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "KICKLAB_FUZZ needs clang (CXX=clang++-14)")
+  endif()
+  set(KICKLAB_SANITIZE ON)
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
+if(KICKLAB_SANITIZE)
+  set(KICKLAB_SANITIZERS address,undefined)
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    set(KICKLAB_SANITIZERS ${KICKLAB_SANITIZERS},float-cast-overflow)
+  endif()
+  add_compile_options(-fsanitize=${KICKLAB_SANITIZERS} -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${KICKLAB_SANITIZERS} -fno-sanitize-recover=all)
+endif()
+
 # everything includes from the repository root: "sim/world.h", "learning/q_table.h"
 include_directories(${CMAKE_SOURCE_DIR})
 add_compile_definitions(KICKLAB_VERSION="${PROJECT_VERSION}"
@@ -35,3 +56,6 @@ add_subdirectory(learning)
 add_subdirectory(render)
 add_subdirectory(tools)
 add_subdirectory(tests)
+if(KICKLAB_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()

@@ -1,0 +1,71 @@
+// libFuzzer target: the table readers. The first byte picks what the rest is:
+//   even: a table's JSON text, given to every reader (each kind, the policy and checkpoint readers,
+//         phase 2's stand, policy and learner-state readers);
+//   odd:  the bytes of a Q-table sidecar for a 2 x 3 table, whose trailer and JSON record the
+//         target makes consistent, so the fuzzer reaches the value checks behind the checksum.
+// Bad input must be an InputError, nothing else.
+#include <cstdint>
+#include <string>
+
+#include "learning/fingerprint.h"
+#include "learning/q_table.h"
+#include "learning/table_file.h"
+#include "robot_models/input_error.h"
+#include "tests/fuzz/fuzz_util.h"
+#include "tools/policy_file.h"
+#include "tools/scoring.h"
+
+namespace {
+
+using robot_models::InputError;
+
+template <typename F>
+void Try(F&& f) {
+  try {
+    f();
+  } catch (const InputError&) {
+  }
+}
+
+void AllReaders(const std::string& path) {
+  Try([&] { learning::PeekTableKind(path); });
+  for (learning::TableKind k : {learning::TableKind::kPhase1, learning::TableKind::kPolicy,
+                                learning::TableKind::kReport, learning::TableKind::kCheckpoint})
+    Try([&] { learning::ReadTable(path, k); });
+  Try([&] { learning::ReadQTableFile(path, 2, 3); });
+  Try([&] {
+    const learning::Checkpoint c = learning::ReadCheckpoint(path, 2, 3);
+    tools::ReadLearnerState(path, c.header.config, c.payload);
+  });
+  Try([&] { tools::ReadStand(path); });
+  Try([&] { tools::ReadPolicy(path); });
+}
+
+void Sidecar(std::string bytes) {
+  constexpr std::size_t kBytes = 16 + 12 * 2 * 3 + 8;
+  bytes.resize(kBytes, '\0');
+  const std::uint64_t sum = learning::Fnv1a64(std::string_view(bytes).substr(0, kBytes - 8));
+  for (int i = 0; i < 8; ++i) bytes[kBytes - 8 + i] = static_cast<char>((sum >> (8 * i)) & 0xff);
+  kicklab_fuzz::WriteScratch("s.qtab", bytes);
+  const std::string json =
+      "{\"format\":\"kicklab-table\",\"format_version\":1,\"kind\":\"policy\",\"program_version\":\"0\","
+      "\"created_by\":{\"command_line\":\"\",\"seed\":1,\"config\":{}},\"physics_fingerprint\":"
+      "\"0123456789abcdef\",\"payload\":{\"q_table\":{\"file\":\"s.qtab\",\"bytes\":" +
+      std::to_string(kBytes) + ",\"checksum\":\"" + learning::HexU64(sum) +
+      "\",\"num_states\":2,\"num_actions\":3}}}";
+  const std::string path = kicklab_fuzz::WriteScratch("s.json", json);
+  Try([&] { learning::ReadQTableFile(path, 2, 3); });
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  if (size < 1) return 0;
+  const std::string rest(reinterpret_cast<const char*>(data + 1), size - 1);
+  if (data[0] % 2 == 0) {
+    AllReaders(kicklab_fuzz::WriteScratch("t.json", rest));
+  } else {
+    Sidecar(rest);
+  }
+  return 0;
+}
