@@ -57,8 +57,11 @@ make_seeds() {
       ;;
     fuzz_table)
       cp tests/fuzz/seeds/table/* "$dir/"
+      # the first byte picks the reader (fuzz_table.cpp): every JSON seed for each of the seven
       for f in tests/data/golden/*.json tests/fuzz/seeds/table_json/*.json; do
-        [ -f "$f" ] && { printf '\0'; cat "$f"; } > "$dir/$(basename "$f")"
+        for r in 0 2 4 6 8 10 12; do
+          { printf "\\$(printf %o "$r")"; cat "$f"; } > "$dir/$(basename "$f").$r"
+        done
       done
       { printf '\0'; head -c 150000 /dev/zero | tr '\0' '['; head -c 150000 /dev/zero | tr '\0' ']'; } > "$dir/deep.json"
       ;;

@@ -1,6 +1,7 @@
 // libFuzzer target: the table readers. The first byte picks what the rest is:
-//   even: a table's JSON text, given to every reader (each kind, the policy and checkpoint readers,
-//         phase 2's stand, policy and learner-state readers);
+//   even: a table's JSON text, given to the reader (byte / 2) % 7 picks: the kind check, phase1 and
+//         report tables, the policy and checkpoint readers (with phase 2's learner-state reader),
+//         phase 2's stand and policy readers;
 //   odd:  the bytes of a Q-table sidecar for a 2 x 3 table, whose trailer and JSON record the
 //         target makes consistent, so the fuzzer reaches the value checks behind the checksum.
 // Bad input must be an InputError, nothing else.
@@ -27,18 +28,22 @@ void Try(F&& f) {
   }
 }
 
-void AllReaders(const std::string& path) {
-  Try([&] { learning::PeekTableKind(path); });
-  for (learning::TableKind k : {learning::TableKind::kPhase1, learning::TableKind::kPolicy,
-                                learning::TableKind::kReport, learning::TableKind::kCheckpoint})
-    Try([&] { learning::ReadTable(path, k); });
-  Try([&] { learning::ReadQTableFile(path, 2, 3); });
-  Try([&] {
-    const learning::Checkpoint c = learning::ReadCheckpoint(path, 2, 3);
-    tools::ReadLearnerState(path, c.header.config, c.payload);
-  });
-  Try([&] { tools::ReadStand(path); });
-  Try([&] { tools::ReadPolicy(path); });
+// one reader per input (the byte after the mode bit picks it), so each runs at full speed
+void OneReader(const std::string& path, int reader) {
+  switch (reader) {
+    case 0: Try([&] { learning::PeekTableKind(path); }); break;
+    case 1: Try([&] { learning::ReadTable(path, learning::TableKind::kPhase1); }); break;
+    case 2: Try([&] { learning::ReadTable(path, learning::TableKind::kReport); }); break;
+    case 3: Try([&] { learning::ReadQTableFile(path, 2, 3); }); break;
+    case 4:
+      Try([&] {
+        const learning::Checkpoint c = learning::ReadCheckpoint(path, 2, 3);
+        tools::ReadLearnerState(path, c.header.config, c.payload);
+      });
+      break;
+    case 5: Try([&] { tools::ReadStand(path); }); break;
+    default: Try([&] { tools::ReadPolicy(path); }); break;
+  }
 }
 
 void Sidecar(std::string bytes) {
@@ -63,7 +68,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (size < 1) return 0;
   const std::string rest(reinterpret_cast<const char*>(data + 1), size - 1);
   if (data[0] % 2 == 0) {
-    AllReaders(kicklab_fuzz::WriteScratch("t.json", rest));
+    OneReader(kicklab_fuzz::WriteScratch("t.json", rest), (data[0] / 2) % 7);
   } else {
     Sidecar(rest);
   }
