@@ -16,4 +16,11 @@ cmake --build build-san -j"$(nproc)"
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:detect_stack_use_after_return=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 export LSAN_OPTIONS="suppressions=$ROOT/tests/lsan.supp:print_suppressions=0"
-ctest --test-dir build-san --output-on-failure -j"$(nproc)" "$@"
+# the whole suite (SANITIZE_SKIP_LONG=1 leaves out the two longest tests, evaluate over many kicks).
+# OpenMPI unloads its components at MPI_Finalize, so with the fast unwinder their leaks end at an
+# "<unknown module>" frame no suppression can name; the MPI test runs with full unwinding instead.
+exclude='MpiTest'
+[ "${SANITIZE_SKIP_LONG:-0}" = 1 ] && exclude='MpiTest|EvaluateCli\.(AngleBoundReportsTheBestFixedAngle|ReportHoldsTheTable3Contract)'
+ctest --test-dir build-san --output-on-failure -j"$(nproc)" -E "$exclude" "$@"
+ASAN_OPTIONS="$ASAN_OPTIONS:fast_unwind_on_malloc=0" \
+  ctest --test-dir build-san --output-on-failure -R MpiTest "$@"
