@@ -370,6 +370,9 @@ std::vector<std::string> RunForked(int num_units, const UnitWork& work, const Po
                 std::to_string(opts.retries + 1) + ")";
         throw std::runtime_error(what);
       }
+      // say so: a unit that keeps killing its worker should not be retried silently
+      std::fprintf(stderr, "kicklab: work unit %d: its worker process %d %s; retrying (attempt %d of %d)\n",
+                   unit, static_cast<int>(w.pid), how.c_str(), crashes[unit] + 1, opts.retries + 1);
       rerun.push_back(unit);
     }
     pool.DropReaped();

@@ -156,12 +156,19 @@ TEST(WorkPoolTest, UnitThatAlwaysCrashesNamesUnitAndSignal) {
   PoolOptions opts;
   opts.jobs = 3;
   const auto start = std::chrono::steady_clock::now();
+  testing::internal::CaptureStderr();
   try {
     RunUnits(12, work, opts);
+    testing::internal::GetCapturedStderr();
     FAIL() << "expected a throw";
   } catch (const robot_models::InputError&) {
+    testing::internal::GetCapturedStderr();
     FAIL() << "a crash is not bad input";
   } catch (const std::runtime_error& e) {
+    // the retry is named on stderr (issue 14)
+    const std::string err = testing::internal::GetCapturedStderr();
+    EXPECT_NE(err.find("kicklab: work unit 5: its worker process"), std::string::npos) << err;
+    EXPECT_NE(err.find("retrying (attempt 2 of 2)"), std::string::npos) << err;
     const std::string what = e.what();
     EXPECT_NE(what.find("work unit 5"), std::string::npos) << what;
     EXPECT_NE(what.find("signal 15"), std::string::npos) << what;
