@@ -35,7 +35,7 @@ void Run(const KickOptions& o) {
   ctx_opts.skill = o.skill;
   ctx_opts.goalie = sim::ParseGoalieMode(o.goalie);
   ctx_opts.wind_up_cache = o.cached;
-  const auto ball = ParseNumberList("--ball", o.ball, 2);
+  const auto ball = CheckKickFlags(o);
   // all input is checked before anything runs or is written
   std::vector<sim::Placement> placements;
   if (!o.placements.empty()) placements = sim::ReadPlacements(o.placements);
