@@ -16,6 +16,7 @@
 #include "monitor/episode_log.h"
 #include "robot_models/input_error.h"
 #include "sim/kick_batch.h"
+#include "sim/kick_trace.h"
 #include "sim/scenarios.h"
 #include "tests/monitor/monitor_log_reader.h"
 
@@ -302,8 +303,8 @@ TEST(MonitorLog, PosesReadBackAreTheWorldsWithinTheChangeRule) {
 }
 
 TEST(MonitorLog, BallPathReadBackWithin5mmOfTheRecordedPath) {
-  // the issue asks for 5 mm of `kicklab kick --trace`; that option is not on this branch, so the
-  // recorded path (KickOutcome::ball_path, what --trace prints) is the reference
+  // the recorded path (KickOutcome::ball_path) over every cycle; the next test holds the log to the
+  // server-format trace that `kicklab kick --trace` writes
   const NominalKick& k = Nominal();
   const auto lines = monitor_test::ParseLog(NominalLog(1));
   ASSERT_EQ(lines.size(), k.outcome.ball_path.size());
@@ -325,6 +326,41 @@ TEST(MonitorLog, BallPathReadBackWithin5mmOfTheRecordedPath) {
               k.outcome.kick_range_m);
   EXPECT_GT(k.outcome.kick_range_m, 3.0);  // it was a kick, not a ball at rest
   EXPECT_LE(worst_dist, 0.005);
+}
+
+TEST(MonitorLog, BallPathReadBackWithin5mmOfTheKickTrace) {
+  // `kicklab kick --trace` writes sim::KickTrace of the recorded kick; its ball rows and the log's
+  // lines are matched by time (both the state after the step, t = 0 at the placement)
+  const NominalKick& k = Nominal();
+  const sim::World& w = k.ctx->GetWorld();
+  const sim::Trace trace = sim::KickTrace(k.outcome, w.Model(), k.ctx->Setup().skill->StartCycle(),
+                                          w.Physics().step_s);
+  const auto lines = monitor_test::ParseLog(NominalLog(1));
+  std::vector<std::array<double, 16>> current;
+  std::vector<Eigen::Vector3d> logged;
+  std::vector<double> logged_t;
+  std::size_t tree_line = 0;
+  for (std::size_t li = 0; li < lines.size(); ++li) {
+    if (lines[li].full) tree_line = li;
+    std::size_t t = 0;
+    monitor_test::Track(lines[tree_line].nodes, lines[li].nodes, current, t);
+    const auto& m = current[BallTransform(lines[0])];
+    logged.emplace_back(m[12], m[13], m[14]);
+    logged_t.push_back(std::stod(lines[li].Predicate("time")[0]));
+  }
+  int matched = 0;
+  double worst = 0;
+  for (const sim::TraceRow& row : trace.rows) {
+    if (row.body != "ball") continue;
+    for (std::size_t li = 0; li < logged.size(); ++li) {
+      if (std::abs(logged_t[li] - row.t_s) > 1e-6) continue;
+      worst = std::max(worst, (logged[li] - row.p_W).norm());
+      ++matched;
+    }
+  }
+  // the trace runs from 10 cycles before the first kick frame to 60 after the ball moved
+  EXPECT_GT(matched, 100);
+  EXPECT_LE(worst, 0.005);
 }
 
 TEST(MonitorLog, FullStatesComeEveryThreeSecondsAndTheLastCycleIsLogged) {
