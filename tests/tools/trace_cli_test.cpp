@@ -82,7 +82,9 @@ TEST_F(TraceCli, KickTraceIsInTheServersFormatAndComparesWithIt) {
   EXPECT_TRUE(j.at("only_in_b").empty());
   // the same robot placed at the same spot: the feet start within a millimetre
   for (const auto& b : j.at("bodies")) {
-    if (b.at("body") == "rfoot") EXPECT_LT(b.at("t0_dp_m")[0].get<double>(), 0.001);
+    if (b.at("body") == "rfoot") {
+      EXPECT_LT(b.at("t0_dp_m")[0].get<double>(), 0.001);
+    }
   }
   EXPECT_FALSE(j.at("a").at("launch").is_null());
   EXPECT_FALSE(j.at("b").at("launch").is_null());
