@@ -20,7 +20,15 @@ find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(PNG REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(CLI11 CONFIG QUIET)
-find_package(GTest REQUIRED)
+# the Python package (pyproject.toml, python/): the libraries, position-independent, and the pybind11
+# module only; no CLI, tests, benchmarks or fuzzers. The default build is unchanged.
+option(KICKLAB_PYTHON "build the Python module (python/) instead of the CLI and the tests" OFF)
+if(NOT KICKLAB_PYTHON)
+  find_package(GTest REQUIRED)
+endif()
+# position-independent everywhere, so the libraries can go into the Python module and both builds
+# share compiled objects (ccache)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 find_package(MPI COMPONENTS CXX QUIET)
 
 # Sanitizer build of everything (docs: tests/fuzz/README.md): ASan + UBSan, stopping at the first
@@ -54,6 +62,10 @@ add_subdirectory(robot_models)
 add_subdirectory(sim)
 add_subdirectory(learning)
 add_subdirectory(render)
+if(KICKLAB_PYTHON)
+  add_subdirectory(python)
+  return()
+endif()
 add_subdirectory(monitor)
 add_subdirectory(tools)
 add_subdirectory(tests)

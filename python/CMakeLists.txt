@@ -1,0 +1,25 @@
+# The Python package's extension module, kicklab._core (pybind11), and the data it carries: built by
+# scikit-build-core from pyproject.toml with -DKICKLAB_PYTHON=ON (the top-level CMakeLists.txt then
+# builds the libraries position-independent and skips the CLI and the tests).
+set(PYBIND11_FINDPYTHON ON)
+find_package(pybind11 CONFIG REQUIRED)
+
+# tools/ sources the module needs until the architecture split moves them into libraries: the kick
+# scenes (render), the stand and the sim -> MDP mapping (scoring) and its flag parser (cli_util), and
+# the lazy OSMesa loader (so importing kicklab does not load libLLVM into every worker)
+set(KICKLAB_TOOLS_SOURCES
+  ${CMAKE_SOURCE_DIR}/tools/render_scenes.cpp
+  ${CMAKE_SOURCE_DIR}/tools/scoring.cpp
+  ${CMAKE_SOURCE_DIR}/tools/cli_util.cpp
+  ${CMAKE_SOURCE_DIR}/tools/osmesa_lazy.cpp)
+pybind11_add_module(_core MODULE src/module.cpp ${KICKLAB_TOOLS_SOURCES})
+target_link_libraries(_core PRIVATE kicklab_sim kicklab_learning kicklab_render
+  nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
+target_link_options(_core PRIVATE LINKER:--as-needed)
+install(TARGETS _core LIBRARY DESTINATION kicklab)
+
+# data: the robot, its meshes and the skills, laid out as in the source tree
+install(FILES ${CMAKE_SOURCE_DIR}/robot_models/nao_type4.urdf DESTINATION kicklab/data/robot_models)
+install(DIRECTORY ${CMAKE_SOURCE_DIR}/robot_models/meshes DESTINATION kicklab/data/robot_models)
+install(DIRECTORY ${CMAKE_SOURCE_DIR}/robot_models/skills DESTINATION kicklab/data/robot_models
+        FILES_MATCHING PATTERN "*.skl")

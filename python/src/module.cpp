@@ -1,0 +1,439 @@
+// kicklab._core: the C++ libraries as a Python extension module (pybind11). Only translation lives
+// here: Python values in, one library call, library results out as dicts, JSON text and NumPy
+// arrays. The typed, documented API is python/kicklab/__init__.py; the stubs are _core.pyi.
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <cmath>
+#include <cstdint>
+#include <memory>
+#include <numbers>
+#include <tuple>
+#include <cstring>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "learning/field_grid.h"
+#include "learning/kick_actions.h"
+#include "learning/reward.h"
+#include "learning/rng.h"
+#include "learning/table_file.h"
+#include "render/renderer.h"
+#include "robot_models/input_error.h"
+#include "sim/input_bounds.h"
+#include "sim/kick_batch.h"
+#include "sim/kick_stats.h"
+#include "tools/render_scenes.h"
+#include "tools/scoring.h"
+
+namespace py = pybind11;
+
+namespace {
+
+// a (rows, cols) float64 array copied from `values` (row-major)
+py::array_t<double> Matrix(const std::vector<double>& values, py::ssize_t rows, py::ssize_t cols) {
+  py::array_t<double> a({rows, cols});
+  if (!values.empty()) std::memcpy(a.mutable_data(), values.data(), values.size() * sizeof(double));
+  return a;
+}
+
+py::array_t<double> Vector(const std::vector<double>& values) {
+  py::array_t<double> a(static_cast<py::ssize_t>(values.size()));
+  if (!values.empty()) std::memcpy(a.mutable_data(), values.data(), values.size() * sizeof(double));
+  return a;
+}
+
+py::array_t<double> Points(const std::vector<Eigen::Vector3d>& points) {
+  std::vector<double> flat;
+  flat.reserve(points.size() * 3);
+  for (const auto& p : points) flat.insert(flat.end(), {p.x(), p.y(), p.z()});
+  return Matrix(flat, static_cast<py::ssize_t>(points.size()), 3);
+}
+
+void CheckJobs(int jobs) {
+  if (jobs < 0 || jobs > 1024)
+    throw robot_models::InputError("jobs: expected 0 (all cores) .. 1024, got " +
+                                   std::to_string(jobs));
+}
+
+// the validated stand and ball of one kick, named as the Python keywords
+sim::KickScenario CheckedScenario(double radius, double offset, double angle, double ball_x,
+                                  double ball_y) {
+  sim::CheckBallOnField("ball", ball_x, ball_y);
+  sim::CheckRadius("radius", radius);
+  sim::CheckOffset("offset", offset);
+  sim::CheckKickAngle("angle", angle);
+  sim::KickScenario s;
+  s.ball = {ball_x, ball_y};
+  s.radius_m = radius;
+  s.offset_m = offset;
+  s.kick_angle_rad = angle;
+  return s;
+}
+
+sim::GoalieMode Goalie(const std::string& goalie) {
+  if (goalie != "none" && goalie != "standing" && goalie != "diving")
+    throw robot_models::InputError("goalie: '" + goalie + "': expected none, standing or diving");
+  return sim::ParseGoalieMode(goalie);
+}
+
+sim::KickContextOptions ContextOptions(const std::string& skill, const std::string& goalie,
+                                       bool cached_wind_up) {
+  sim::KickContextOptions o;
+  o.skill = skill;
+  o.goalie = Goalie(goalie);
+  o.wind_up_cache = cached_wind_up;
+  return o;
+}
+
+// per-kick outcome arrays (the fields of sim::KickOutcome a user plots or tests)
+py::dict OutcomeArrays(const std::vector<sim::KickOutcome>& outcomes) {
+  const auto n = static_cast<py::ssize_t>(outcomes.size());
+  std::vector<double> range, offset, contact, height, fitness, start, final_pos, launch;
+  py::list terminal;
+  py::array_t<bool> fell(n), touched(n), goalie_touched(n), goalie_dived(n);
+  for (py::ssize_t i = 0; i < n; ++i) {
+    const sim::KickOutcome& o = outcomes[i];
+    range.push_back(o.kick_range_m);
+    offset.push_back(o.kick_offset_m);
+    contact.push_back(o.time_to_contact_s);
+    height.push_back(o.max_ball_height_m);
+    fitness.push_back(sim::KickFitness(o));
+    start.insert(start.end(), {o.ball_start.x(), o.ball_start.y(), o.ball_start.z()});
+    final_pos.insert(final_pos.end(), {o.ball_final.x(), o.ball_final.y(), o.ball_final.z()});
+    launch.insert(launch.end(),
+                  {o.launch_velocity_W.x(), o.launch_velocity_W.y(), o.launch_velocity_W.z()});
+    terminal.append(sim::KickTerminalName(o.terminal));
+    fell.mutable_at(i) = o.fell;
+    touched.mutable_at(i) = o.touched;
+    goalie_touched.mutable_at(i) = o.goalie_touched;
+    goalie_dived.mutable_at(i) = o.goalie_dived;
+  }
+  py::dict d;
+  d["terminal"] = terminal;
+  d["kick_range_m"] = Vector(range);
+  d["kick_offset_m"] = Vector(offset);
+  d["time_to_contact_s"] = Vector(contact);
+  d["max_ball_height_m"] = Vector(height);
+  d["fitness"] = Vector(fitness);
+  d["ball_start"] = Matrix(start, n, 3);
+  d["ball_final"] = Matrix(final_pos, n, 3);
+  d["launch_velocity"] = Matrix(launch, n, 3);
+  d["fell"] = fell;
+  d["touched"] = touched;
+  d["goalie_touched"] = goalie_touched;
+  d["goalie_dived"] = goalie_dived;
+  return d;
+}
+
+// `kicklab kick`: the same scenarios and seeds (trial t draws Rng::ForStream(seed, t)), the same
+// statistics JSON; plus the per-kick arrays and, with trajectories, each kick's ball path
+py::tuple Kick(const std::string& skill, double radius, double offset, double angle, double ball_x,
+               double ball_y, const std::string& goalie, int trials, std::uint64_t seed, int jobs,
+               bool noise, bool cached_wind_up, bool trajectories) {
+  const sim::KickScenario base = CheckedScenario(radius, offset, angle, ball_x, ball_y);
+  if (trials < 1 || trials > 1000000)
+    throw robot_models::InputError("trials: expected 1 .. 1000000, got " + std::to_string(trials));
+  CheckJobs(jobs);
+  if (trajectories && cached_wind_up)
+    throw robot_models::InputError(
+        "trajectories: a recorded kick is simulated exactly; expected cached_wind_up=False");
+  std::vector<sim::KickScenario> scenarios;
+  for (int t = 0; t < trials; ++t) {
+    sim::KickScenario s = base;
+    if (!noise) s.noise = {0, 0};
+    s.seed = learning::Rng::ForStream(seed, t).NextU64();
+    s.record = trajectories;
+    scenarios.push_back(s);
+  }
+  std::vector<sim::KickOutcome> outcomes;
+  {
+    py::gil_scoped_release release;
+    sim::KickContext ctx(ContextOptions(skill, goalie, cached_wind_up));
+    if (trajectories) {
+      for (const auto& s : scenarios) outcomes.push_back(ctx.Run(s));  // records stay in-process
+    } else {
+      outcomes = sim::RunKicks(ctx, scenarios, jobs);
+    }
+  }
+  py::dict arrays = OutcomeArrays(outcomes);
+  if (trajectories) {
+    py::list paths;
+    for (const auto& o : outcomes) paths.append(Points(o.ball_path));
+    arrays["ball_path"] = paths;
+  }
+  return py::make_tuple(sim::KickStatsJson(sim::SummarizeKicks(outcomes)).dump(), arrays);
+}
+
+// one recorded kick (the first trial of `kick` with this seed, as `kicklab render kick`) drawn as
+// the CLI's still: robots at contact, the ball's path, the overlays
+py::array_t<std::uint8_t> RenderKick(const std::string& skill, double radius, double offset,
+                                     double angle, double ball_x, double ball_y,
+                                     const std::string& goalie, std::uint64_t seed, int width,
+                                     int height, const std::string& camera, int cycle,
+                                     bool seed_of_trial) {
+  sim::KickScenario sc = CheckedScenario(radius, offset, angle, ball_x, ball_y);
+  bool known = false;
+  std::string names;
+  for (const auto& n : render::CameraNames()) {
+    known = known || n == camera;
+    names += (names.empty() ? "" : ", ") + n;
+  }
+  if (!known) throw robot_models::InputError("camera: '" + camera + "': expected one of " + names);
+  if (width < 16 || width > 4096 || height < 16 || height > 4096)
+    throw robot_models::InputError("width, height: expected 16 .. 4096 pixels each, got " +
+                                   std::to_string(width) + " x " + std::to_string(height));
+  render::Image image;
+  {
+    py::gil_scoped_release release;
+    sim::KickContext ctx(ContextOptions(skill, goalie, false));
+    // seed_of_trial: `seed` is kick's --seed (trial 0 draws its seed from it); else the kick's own
+    sc.seed = seed_of_trial ? learning::Rng::ForStream(seed, 0).NextU64() : seed;
+    sc.record = true;
+    const sim::KickOutcome out = ctx.Run(sc);
+    const int cycles = static_cast<int>(out.ball_path.size());
+    if (cycle < -1 || cycle >= cycles)
+      throw robot_models::InputError("cycle: expected -1 (the whole kick) or 0 .. " +
+                                     std::to_string(cycles - 1) + ", got " + std::to_string(cycle));
+    const sim::FieldSpec& field = ctx.GetWorld().Field();
+    render::Scene scene = tools::KickScene(out, ctx.GetWorld().Model(), field, cycle);
+    tools::AddKickOverlays(scene, out, angle, cycle);
+    const render::Camera cam = tools::KickCamera(camera, out, angle, field, width, height);
+    image = render::Renderer().Render(scene, cam, width, height);
+  }
+  py::array_t<std::uint8_t> rgb({image.h, image.w, 3});
+  std::uint8_t* dst = rgb.mutable_data();
+  for (std::size_t i = 0, n = static_cast<std::size_t>(image.w) * image.h; i < n; ++i)
+    std::memcpy(dst + 3 * i, image.rgba.data() + 4 * i, 3);
+  return rgb;
+}
+
+learning::TableKind KindOf(const std::string& name) {
+  for (auto k : {learning::TableKind::kPhase1, learning::TableKind::kPolicy,
+                 learning::TableKind::kReport, learning::TableKind::kCheckpoint})
+    if (learning::KindName(k) == name) return k;
+  throw robot_models::InputError("kind: '" + name +
+                                 "': expected phase1, policy, report or checkpoint");
+}
+
+py::dict HeaderDict(const learning::TableHeader& h) {
+  py::dict d;
+  d["kind"] = std::string(learning::KindName(h.kind));
+  d["format_version"] = h.format_version;
+  d["program_version"] = h.program_version;
+  d["command_line"] = h.command_line;
+  d["seed"] = h.seed;
+  d["config"] = h.config.dump();
+  d["physics_fingerprint"] = h.physics_fingerprint;
+  return d;
+}
+
+// the (num_states, num_actions) a policy's or checkpoint's JSON names for its sidecar
+std::pair<int, int> TableDims(const std::string& path, const nlohmann::json& payload) {
+  const auto q = payload.find("q_table");
+  if (q == payload.end() || !q->is_object() || !q->contains("num_states") ||
+      !q->contains("num_actions") || !(*q)["num_states"].is_number_integer() ||
+      !(*q)["num_actions"].is_number_integer())
+    throw robot_models::InputError(path + ": field payload.q_table: expected an object with "
+                                   "integer num_states and num_actions");
+  return {(*q)["num_states"].get<int>(), (*q)["num_actions"].get<int>()};
+}
+
+// a table file: its header, the payload as JSON text and, for a policy or a checkpoint with a
+// table, the Q-table (values and visit counts as (states, actions) arrays)
+py::dict ReadTableFile(const std::string& path, const std::optional<std::string>& kind_name) {
+  const learning::TableKind kind = kind_name ? KindOf(*kind_name) : learning::PeekTableKind(path);
+  learning::TableHeader header;
+  nlohmann::json payload;
+  std::optional<learning::QTable> table;
+  if (kind == learning::TableKind::kPolicy) {
+    // dimensions are read from the JSON itself: a policy for any grid
+    const learning::Table t = learning::ReadTable(path, kind);
+    const auto [states, actions] = TableDims(path, t.payload);
+    learning::QTableFile f = learning::ReadQTableFile(path, states, actions);
+    header = f.header;
+    payload = f.payload;
+    table = std::move(f.table);
+  } else if (kind == learning::TableKind::kCheckpoint) {
+    const learning::Table t = learning::ReadTable(path, kind);
+    const auto [states, actions] =
+        t.payload.contains("q_table") ? TableDims(path, t.payload) : std::pair<int, int>{1, 1};
+    learning::Checkpoint c = learning::ReadCheckpoint(path, states, actions);
+    header = c.header;
+    payload = c.payload;
+    table = std::move(c.table);
+  } else {
+    const learning::Table t = learning::ReadTable(path, kind);
+    header = t.header;
+    payload = t.payload;
+  }
+  py::dict d = HeaderDict(header);
+  d["payload"] = payload.dump();
+  if (table) {
+    std::vector<double> visits(table->VisitCounts().begin(), table->VisitCounts().end());
+    d["q_values"] = Matrix(table->Values(), table->NumStates(), table->NumActions());
+    d["q_visits"] = Matrix(visits, table->NumStates(), table->NumActions());
+  }
+  return d;
+}
+
+void WriteTableFile(const std::string& path, const std::string& kind_name,
+                    const std::string& payload_json, std::uint64_t seed,
+                    const std::string& config_json, const std::string& command_line,
+                    const std::string& physics_fingerprint,
+                    const std::optional<py::array_t<double, py::array::c_style | py::array::forcecast>>&
+                        q_values) {
+  learning::TableHeader h;
+  h.kind = KindOf(kind_name);
+  h.seed = seed;
+  h.command_line = command_line;
+  h.physics_fingerprint = physics_fingerprint;
+  const auto parse = [](const std::string& field, const std::string& text) {
+    nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
+    if (j.is_discarded() || !j.is_object())
+      throw robot_models::InputError(field + ": expected a JSON object (a dict)");
+    return j;
+  };
+  h.config = parse("config", config_json);
+  const nlohmann::json payload = parse("payload", payload_json);
+  const bool tabled = h.kind == learning::TableKind::kPolicy || h.kind == learning::TableKind::kCheckpoint;
+  if (q_values && !tabled)
+    throw robot_models::InputError("q_values: only a policy or a checkpoint holds a Q-table");
+  if (h.kind == learning::TableKind::kPolicy && !q_values)
+    throw robot_models::InputError("q_values: a policy needs its Q-table, a (states, actions) array");
+  if (!q_values) {
+    if (h.kind == learning::TableKind::kCheckpoint)
+      learning::WriteCheckpoint(path, h, payload, nullptr);
+    else
+      learning::WriteTable(path, h, payload);
+    return;
+  }
+  if (q_values->ndim() != 2)
+    throw robot_models::InputError("q_values: expected a (states, actions) array");
+  const auto states = static_cast<int>(q_values->shape(0));
+  const auto actions = static_cast<int>(q_values->shape(1));
+  std::vector<double> values(q_values->data(), q_values->data() + q_values->size());
+  const learning::QTable table = learning::QTable::FromData(
+      states, actions, std::move(values),
+      std::vector<std::uint32_t>(static_cast<std::size_t>(states) * actions, 0));
+  if (h.kind == learning::TableKind::kPolicy)
+    learning::WriteQTableFile(path, h, payload, table);
+  else
+    learning::WriteCheckpoint(path, h, payload, &table);
+}
+
+// The phase-2 MDP over one KickContext: a kick from (ball_x, ball_y) at `angle` → the transition
+// (goal, fail, or the next block), the reward (Eq. 4) and the kick's range and offset.
+class KickMdp {
+ public:
+  KickMdp(const std::string& skill, double radius, double offset, const std::string& goalie,
+          bool cached_wind_up)
+      : ctx_opts_(ContextOptions(skill, goalie, cached_wind_up)) {
+    sim::CheckRadius("radius", radius);
+    sim::CheckOffset("offset", offset);
+    stand_.radius_m = radius;
+    stand_.offset_m = offset;
+    stand_.skill = skill;
+    py::gil_scoped_release release;
+    ctx_ = std::make_unique<sim::KickContext>(ctx_opts_);
+  }
+
+  // kicks: (ball_x, ball_y, angle, seed) each; results in order, identical for any jobs
+  py::list Step(const std::vector<std::tuple<double, double, double, std::uint64_t>>& kicks, int jobs) {
+    CheckJobs(jobs);
+    std::vector<sim::KickScenario> scenarios;
+    for (const auto& [x, y, angle, seed] : kicks) {
+      sim::CheckBallOnField("ball", x, y);
+      if (!std::isfinite(angle) || angle < -std::numbers::pi / 2 || angle > std::numbers::pi / 2)
+        throw robot_models::InputError("action: expected an angle in [-pi/2, pi/2], got " +
+                                       std::to_string(angle));
+      scenarios.push_back(tools::ScenarioFor(stand_, x, y, angle, seed));
+    }
+    std::vector<sim::KickOutcome> outcomes;
+    {
+      py::gil_scoped_release release;
+      outcomes = sim::RunKicks(*ctx_, scenarios, jobs);
+    }
+    py::list steps;
+    for (std::size_t i = 0; i < outcomes.size(); ++i) {
+      const sim::KickOutcome& o = outcomes[i];
+      const learning::KickOutcomeLite lite = tools::ToLite(o);
+      py::dict d;
+      const bool goal = lite.terminal == learning::KickTerminal::kGoal;
+      d["outcome"] = goal ? "goal" : lite.terminal == learning::KickTerminal::kFail ? "fail" : "continue";
+      d["reward"] = learning::KickReward(goal, lite.ball_y_for_reward);
+      d["block"] = grid_.BlockOf(std::get<0>(kicks[i]), std::get<1>(kicks[i]));
+      d["next_block"] = lite.terminal == learning::KickTerminal::kContinue
+                            ? grid_.StateOf(lite.final_x, lite.final_y)
+                            : goal ? grid_.GoalState() : grid_.FailState();
+      d["ball_final"] = py::make_tuple(o.ball_final.x(), o.ball_final.y());
+      d["kick_range_m"] = o.kick_range_m;
+      d["kick_offset_m"] = o.kick_offset_m;
+      d["terminal"] = sim::KickTerminalName(o.terminal);
+      steps.append(d);
+    }
+    return steps;
+  }
+
+  // where the goalie stands for a ball at (x, y) (its positioning point), None without a goalie
+  py::object GoaliePosition(double x, double y) const {
+    if (ctx_->Setup().goalie_mode == sim::GoalieMode::kNone) return py::none();
+    const Eigen::Vector2d p = sim::Goalie::PositionFor(
+        {x, y}, ctx_->GetWorld().Field().HalfLength(), ctx_->Setup().goalie_spec.distance_from_line_m,
+        nullptr);
+    return py::make_tuple(p.x(), p.y());
+  }
+
+ private:
+  sim::KickContextOptions ctx_opts_;
+  tools::Stand stand_;
+  learning::FieldGrid grid_;
+  std::unique_ptr<sim::KickContext> ctx_;
+};
+
+}  // namespace
+
+PYBIND11_MODULE(_core, m) {
+  m.doc() = "kicklab's C++ libraries (use the kicklab package, not this module)";
+  py::register_exception<robot_models::InputError>(m, "InputError", PyExc_ValueError);
+
+  m.attr("NUM_ACTIONS") = learning::kNumActions;
+  m.attr("ACTION_STEP") = learning::kActionStep;
+  m.def("program_version", &learning::ProgramVersion);
+  m.def("angle_of_action", [](int a) {
+    if (a < 0 || a >= learning::kNumActions)
+      throw robot_models::InputError("action: expected 0 .. " +
+                                     std::to_string(learning::kNumActions - 1) + ", got " +
+                                     std::to_string(a));
+    return learning::AngleOfAction(a);
+  });
+  m.def("kick", &Kick, py::arg("skill"), py::arg("radius"), py::arg("offset"), py::arg("angle"),
+        py::arg("ball_x"), py::arg("ball_y"), py::arg("goalie"), py::arg("trials"), py::arg("seed"),
+        py::arg("jobs"), py::arg("noise"), py::arg("cached_wind_up"), py::arg("trajectories"));
+  m.def("render_kick", &RenderKick, py::arg("skill"), py::arg("radius"), py::arg("offset"),
+        py::arg("angle"), py::arg("ball_x"), py::arg("ball_y"), py::arg("goalie"), py::arg("seed"),
+        py::arg("width"), py::arg("height"), py::arg("camera"), py::arg("cycle"),
+        py::arg("seed_of_trial"));
+  py::class_<KickMdp>(m, "KickMdp")
+      .def(py::init<const std::string&, double, double, const std::string&, bool>(),
+           py::arg("skill"), py::arg("radius"), py::arg("offset"), py::arg("goalie"),
+           py::arg("cached_wind_up"))
+      .def("step", &KickMdp::Step, py::arg("kicks"), py::arg("jobs"))
+      .def("goalie_position", &KickMdp::GoaliePosition, py::arg("x"), py::arg("y"));
+  m.attr("NUM_BLOCKS") = learning::FieldGrid().NumBlocks();
+  m.def("block_of", [](double x, double y) { return learning::FieldGrid().BlockOf(x, y); });
+  m.def("block_bounds", [](int block) {
+    const learning::FieldGrid grid;
+    if (!grid.IsBlock(block))
+      throw robot_models::InputError("block: expected 0 .. " + std::to_string(grid.NumBlocks() - 1) +
+                                     ", got " + std::to_string(block));
+    const auto b = grid.Bounds(block);
+    return py::make_tuple(b.lower.x(), b.lower.y(), b.upper.x(), b.upper.y());
+  });
+  m.def("read_table", &ReadTableFile, py::arg("path"), py::arg("kind") = py::none());
+  m.def("write_table", &WriteTableFile, py::arg("path"), py::arg("kind"), py::arg("payload"),
+        py::arg("seed"), py::arg("config"), py::arg("command_line"),
+        py::arg("physics_fingerprint"), py::arg("q_values") = py::none());
+}
