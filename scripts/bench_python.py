@@ -3,10 +3,11 @@
     python scripts/bench_python.py [--steps 60] [--envs 4]
 
 Prints KickEnv steps/s (one env, one kick per step, in this process); KickVectorEnv steps/s with
---envs envs at jobs 1 and 2 (wall clock: the kicks run in worker processes); the C++ kick rate
+--envs envs at jobs 1 and 2 (wall clock: the kicks run in worker processes), and its kicks/s
+(a sub-env that ended resets on the next step without a kick); the C++ kick rate
 for the same kicks (the ones the single env made, replayed in one call of the C++ MDP); and the
-Python layer's share of a KickEnv step, 1 - (C++ time / step time). The single-env and C++ figures
-are CPU time of this process (robust on a shared machine); everything runs in one process there.
+Python layer's share of a KickEnv step, 1 - (C++ time / step time), in CPU time of this process
+(robust on a shared machine; the single env and the replay run entirely in it) and in wall time.
 """
 from __future__ import annotations
 
@@ -20,28 +21,37 @@ import kicklab.gym as kg
 SCENARIO = dict(goalie="diving", start_points=[(12.0, 2.0)], max_kicks=10)
 
 
-def single(steps: int, seed: int) -> tuple[float, list[tuple[float, float, float, int]]]:
+def clocks() -> tuple[float, float]:
+    return time.perf_counter(), time.process_time()
+
+
+def single(steps: int, seed: int) -> tuple[tuple[float, float], list[tuple[float, float, float, int]]]:
     env = kg.KickEnv(**SCENARIO)
     rng = np.random.default_rng(seed)
     kicks = []
     env.reset(seed=seed)
-    t0 = time.process_time()
+    w0, c0 = clocks()
     for _ in range(steps):
         _, _, term, trunc, _ = env.step(int(rng.integers(150, 211)))
         kicks.append(env._last_kick)
         if term or trunc:
             env.reset()
-    return time.process_time() - t0, kicks
+    w1, c1 = clocks()
+    return (w1 - w0, c1 - c0), kicks
 
 
-def vector(envs: int, jobs: int, steps: int, seed: int) -> float:
+def vector(envs: int, jobs: int, steps: int, seed: int) -> tuple[float, int]:
+    """Wall time of `steps` vector steps and the kicks they made (a sub-env that ended resets
+    on the next step without a kick, Gymnasium's next-step autoreset)."""
     vec = kg.KickVectorEnv(envs, jobs=jobs, **SCENARIO)
     rng = np.random.default_rng(seed)
     vec.reset(seed=seed)
+    kicks = 0
     t0 = time.perf_counter()
     for _ in range(steps):
+        kicks += int(envs - vec._autoreset.sum())
         vec.step(rng.integers(150, 211, size=envs))
-    return time.perf_counter() - t0
+    return time.perf_counter() - t0, kicks
 
 
 def main() -> None:
@@ -51,18 +61,23 @@ def main() -> None:
     p.add_argument("--seed", type=int, default=1)
     a = p.parse_args()
 
-    t_env, kicks = single(a.steps, a.seed)
+    (w_env, c_env), kicks = single(a.steps, a.seed)
     mdp = kg.KickEnv(**SCENARIO)._mdp
-    t0 = time.process_time()
+    w0, c0 = clocks()
     mdp.step(kicks, 1)
-    t_cpp = time.process_time() - t0
-    print(f"KickEnv:                 {a.steps / t_env:8.2f} steps/s ({a.steps} steps)")
+    w1, c1 = clocks()
+    w_cpp, c_cpp = w1 - w0, c1 - c0
+    print(f"KickEnv:                 {a.steps / w_env:8.2f} steps/s ({a.steps} steps; "
+          f"{a.steps / c_env:.2f} per CPU second)")
     for jobs in (1, 2):
-        t = vector(a.envs, jobs, a.steps // a.envs or 1, a.seed)
+        t, kicked = vector(a.envs, jobs, a.steps // a.envs or 1, a.seed)
         n = a.envs * (a.steps // a.envs or 1)
-        print(f"KickVectorEnv {a.envs} envs, jobs {jobs}: {n / t:8.2f} steps/s ({n} steps)")
-    print(f"C++ kick rate:           {len(kicks) / t_cpp:8.2f} kicks/s (the same {len(kicks)} kicks)")
-    print(f"Python layer:            {100 * (1 - t_cpp / t_env):8.2f} % of a KickEnv step")
+        print(f"KickVectorEnv {a.envs} envs, jobs {jobs}: {n / t:8.2f} env steps/s, "
+              f"{kicked / t:.2f} kicks/s ({n} steps)")
+    print(f"C++ kick rate:           {len(kicks) / w_cpp:8.2f} kicks/s (the same {len(kicks)} kicks; "
+          f"{len(kicks) / c_cpp:.2f} per CPU second)")
+    print(f"Python layer:            {100 * (1 - c_cpp / c_env):8.2f} % of a KickEnv step's CPU time "
+          f"({100 * (1 - w_cpp / w_env):.2f} % of its wall time)")
 
 
 if __name__ == "__main__":
