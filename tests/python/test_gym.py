@@ -137,3 +137,10 @@ def test_make_vec():
                              jobs=1, goalie="none", max_kicks=1)
     obs, _ = vec.reset(seed=0)
     assert obs.shape == (2, 2)
+
+
+def test_stand_from_a_phase1_table(golden):
+    env = kg.KickEnv(stand=golden / "kick_stand.json", **FAST)
+    t = kg.read_table(golden / "kick_stand.json")
+    assert (env.radius, env.offset, env.skill) == (t.payload["radius_m"], t.payload["offset_m"],
+                                                   t.config["skill"])
