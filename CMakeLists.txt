@@ -4,6 +4,8 @@ project(kicklab VERSION 0.1.0 LANGUAGES CXX)
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
+# the libraries can go into a shared module (the Python package)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 if(NOT CMAKE_BUILD_TYPE)
   set(CMAKE_BUILD_TYPE Release)
 endif()
@@ -44,16 +46,18 @@ if(KICKLAB_SANITIZE)
   add_link_options(-fsanitize=${KICKLAB_SANITIZERS} -fno-sanitize-recover=all)
 endif()
 
-# everything includes from the repository root: "sim/world.h", "learning/q_table.h"
-include_directories(${CMAKE_SOURCE_DIR})
-add_compile_definitions(KICKLAB_VERSION="${PROJECT_VERSION}"
-                        KICKLAB_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+# everything includes from the repository root ("sim/world.h", "core/rng.h"): kicklab_core exports
+# that include path and every library links it; only core's data lookup (and the tests) know
+# where the source tree is
+add_compile_definitions(KICKLAB_VERSION="${PROJECT_VERSION}")
 
 enable_testing()
+add_subdirectory(core)
 add_subdirectory(robot_models)
 add_subdirectory(sim)
 add_subdirectory(learning)
 add_subdirectory(render)
+add_subdirectory(learning/protocols)
 add_subdirectory(monitor)
 add_subdirectory(tools)
 add_subdirectory(tests)

@@ -1,14 +1,7 @@
 #pragma once
-// Bad input (a file, a config field, a flag): the message names the file, the element or field,
-// and what was expected. Command-line tools catch it and exit with status 2.
-#include <stdexcept>
-#include <string>
+// robot_models' name for core::InputError (core/error.h), the error type of every layer.
+#include "core/error.h"
 
 namespace robot_models {
-
-class InputError : public std::runtime_error {
- public:
-  explicit InputError(const std::string& what) : std::runtime_error(what) {}
-};
-
+using InputError = core::InputError;
 }  // namespace robot_models

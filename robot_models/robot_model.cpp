@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "robot_models/input_error.h"
+#include "core/data_path.h"
 #include "robot_models/mesh_loader.h"
 #include "robot_models/urdf_outline.h"
 
@@ -343,6 +344,6 @@ RobotModel LoadRobotModel(const std::string& urdf_path) {
   return Loader(urdf_path, outline, *urdf).Build();
 }
 
-std::string DefaultRobotPath() { return KICKLAB_SOURCE_DIR "/robot_models/nao_type4.urdf"; }
+std::string DefaultRobotPath() { return core::DataPath("robot_models/nao_type4.urdf"); }
 
 }  // namespace robot_models

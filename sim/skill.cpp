@@ -10,11 +10,8 @@
 #include <sstream>
 #include <string_view>
 
+#include "core/data_path.h"
 #include "robot_models/input_error.h"
-
-#ifndef KICKLAB_SOURCE_DIR
-#error "KICKLAB_SOURCE_DIR must be defined by the build (the repository root)"
-#endif
 
 namespace sim {
 namespace {
@@ -399,7 +396,7 @@ std::string SkillPath(const std::string& name_or_path) {
                  (s.size() >= 4 && s.compare(s.size() - 4, 4, ".skl") == 0);
   if (is_path) return s;
   for (const auto& name : BuiltinSkillNames()) {
-    if (name == s) return std::string(KICKLAB_SOURCE_DIR) + "/robot_models/skills/" + s + ".skl";
+    if (name == s) return core::DataPath("robot_models/skills/" + s + ".skl");
   }
   std::string names;
   for (const auto& name : BuiltinSkillNames()) names += (names.empty() ? "" : ", ") + name;

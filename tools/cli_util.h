@@ -6,10 +6,11 @@
 
 #include <CLI/CLI.hpp>
 
+#include "core/number_list.h"
+
 namespace tools {
 
-// "1.5,-2" → {1.5, -2}; InputError naming the flag unless exactly `count` finite numbers
-std::vector<double> ParseNumberList(const std::string& flag, const std::string& text, int count);
+using core::ParseNumberList;
 // InputError naming the flag unless v is finite (CLI11 accepts "nan" and "inf" as doubles)
 double RequireFinite(const std::string& flag, double v);
 

@@ -9,6 +9,8 @@
 #include <sstream>
 
 #include "learning/annealing.h"
+#include "learning/protocols/policy_file.h"
+#include "learning/protocols/stand.h"
 #include "learning/field_grid.h"
 #include "learning/kick_actions.h"
 #include "learning/reward.h"
@@ -20,9 +22,7 @@
 #include "sim/kick_batch.h"
 #include "tools/cli_util.h"
 #include "tools/commands.h"
-#include "tools/policy_file.h"
 #include "tools/render_scenes.h"
-#include "tools/scoring.h"
 
 namespace tools {
 namespace {
@@ -116,7 +116,7 @@ void RunKick(const KickRenderOptions& o) {
     throw InputError("--camera: '" + o.camera + "': expected one of " + valid);
   }
   const auto ball = CheckKickFlags(o);
-  Stand stand;
+  protocols::Stand stand;
   stand.radius_m = RequireFinite("--radius", o.radius);
   stand.offset_m = RequireFinite("--offset", o.offset);
   stand.skill = o.skill;
@@ -128,7 +128,7 @@ void RunKick(const KickRenderOptions& o) {
   sim::KickContext ctx(ctx_opts);
   // the same placement error as the first trial of `kicklab kick --seed S`
   sim::KickScenario sc =
-      ScenarioFor(stand, ball[0], ball[1], angle, learning::Rng::ForStream(o.seed, 0).NextU64());
+      protocols::ScenarioFor(stand, ball[0], ball[1], angle, learning::Rng::ForStream(o.seed, 0).NextU64());
   sc.record = true;
   const sim::KickOutcome out = ctx.Run(sc);
 
@@ -187,7 +187,7 @@ struct PolicyRenderOptions {
 void RunPolicy(const PolicyRenderOptions& o) {
   RequirePngPath(o.out);
   std::string mode = o.goalie.empty() ? "" : sim::GoalieModeName(sim::ParseGoalieMode(o.goalie));
-  const Policy p = ReadPolicy(o.policy);
+  const protocols::Policy p = protocols::ReadPolicy(o.policy);
   if (mode.empty()) mode = p.goalie;
 
   const learning::FieldGrid grid;

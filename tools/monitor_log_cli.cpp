@@ -2,7 +2,7 @@
 
 #include <filesystem>
 
-#include "learning/q_learning.h"
+#include "learning/protocols/kick_mdp.h"
 #include "robot_models/input_error.h"
 #include "monitor/episode_log.h"
 #include "tools/cli_util.h"
@@ -77,15 +77,15 @@ ChainLog::ChainLog(sim::KickContext& ctx, const LogFlags& flags, int stride)
     : ctx_(ctx), flags_(flags), impl_(new Impl{MakeKickLog(ctx, stride)}) {}
 ChainLog::~ChainLog() = default;
 
-void ChainLog::AddChain(const Stand& stand, double x, double y,
+void ChainLog::AddChain(const protocols::Stand& stand, double x, double y,
                         const std::function<double(double, double)>& aim, int max_kicks,
                         const std::function<std::uint64_t(int)>& seed_of_kick) {
   for (int k = 0; k < max_kicks; ++k) {
-    sim::KickScenario s = ScenarioFor(stand, x, y, aim(x, y), seed_of_kick(k));
+    sim::KickScenario s = protocols::ScenarioFor(stand, x, y, aim(x, y), seed_of_kick(k));
     s.record = true;
     const sim::KickOutcome out = ctx_.Run(s);
     impl_->log.AddKick(out);
-    const learning::KickOutcomeLite lite = ToLite(out);
+    const learning::KickOutcomeLite lite = protocols::ToTransition(out);
     x = lite.final_x;
     y = lite.final_y;
     if (lite.terminal != learning::KickTerminal::kContinue) break;

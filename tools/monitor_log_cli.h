@@ -10,7 +10,7 @@
 
 #include "sim/dive_trial.h"
 #include "sim/kick_batch.h"
-#include "tools/scoring.h"
+#include "learning/protocols/stand.h"
 
 namespace tools {
 
@@ -39,7 +39,7 @@ class ChainLog {
  public:
   ChainLog(sim::KickContext& ctx, const LogFlags& flags, int stride);
   ~ChainLog();
-  void AddChain(const Stand& stand, double x, double y,
+  void AddChain(const protocols::Stand& stand, double x, double y,
                 const std::function<double(double, double)>& aim, int max_kicks,
                 const std::function<std::uint64_t(int kick)>& seed_of_kick);
   int Chains() const { return chains_; }

@@ -1,14 +1,14 @@
 # libFuzzer targets (KICKLAB_FUZZ=ON, clang): one per loader. scripts/fuzz.sh runs them; each also
 # runs over its seed corpus once as a ctest, so a fixed finding stays fixed.
-set(KICKLAB_TOOLS_READERS ${CMAKE_SOURCE_DIR}/tools/cli_util.cpp ${CMAKE_SOURCE_DIR}/tools/scoring.cpp)
+set(KICKLAB_TOOLS_READERS ${CMAKE_SOURCE_DIR}/tools/cli_util.cpp)
 add_executable(fuzz_urdf fuzz_urdf.cpp)
 target_link_libraries(fuzz_urdf PRIVATE kicklab_robot_models)
 add_executable(fuzz_skill fuzz_skill.cpp)
 target_link_libraries(fuzz_skill PRIVATE kicklab_sim)
-add_executable(fuzz_table fuzz_table.cpp ${KICKLAB_TOOLS_READERS} ${CMAKE_SOURCE_DIR}/tools/policy_file.cpp)
-target_link_libraries(fuzz_table PRIVATE kicklab_sim kicklab_learning)
+add_executable(fuzz_table fuzz_table.cpp)
+target_link_libraries(fuzz_table PRIVATE kicklab_protocols)
 add_executable(fuzz_cli fuzz_cli.cpp ${KICKLAB_TOOLS_READERS})
-target_link_libraries(fuzz_cli PRIVATE kicklab_sim kicklab_learning)
+target_link_libraries(fuzz_cli PRIVATE kicklab_protocols)
 foreach(target fuzz_urdf fuzz_skill fuzz_table fuzz_cli)
   target_link_options(${target} PRIVATE -fsanitize=fuzzer)
   add_test(NAME Fuzz.${target}.SeedCorpus

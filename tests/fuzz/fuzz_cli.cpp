@@ -8,7 +8,7 @@
 #include "learning/field_grid.h"
 #include "robot_models/input_error.h"
 #include "tools/cli_util.h"
-#include "tools/scoring.h"
+#include "learning/protocols/table3_points.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   if (size < 1) return 0;
@@ -31,7 +31,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   try {
     const learning::FieldGrid grid;
-    tools::ParseBlocks(text, grid);
+    protocols::ParseBlocks(text, grid);
   } catch (const robot_models::InputError&) {
   }
   return 0;

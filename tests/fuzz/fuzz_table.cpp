@@ -13,8 +13,8 @@
 #include "learning/table_file.h"
 #include "robot_models/input_error.h"
 #include "tests/fuzz/fuzz_util.h"
-#include "tools/policy_file.h"
-#include "tools/scoring.h"
+#include "learning/protocols/policy_file.h"
+#include "learning/protocols/stand.h"
 
 namespace {
 
@@ -38,11 +38,11 @@ void OneReader(const std::string& path, int reader) {
     case 4:
       Try([&] {
         const learning::Checkpoint c = learning::ReadCheckpoint(path, 2, 3);
-        tools::ReadLearnerState(path, c.header.config, c.payload);
+        protocols::ReadLearnerState(path, c.header.config, c.payload);
       });
       break;
-    case 5: Try([&] { tools::ReadStand(path); }); break;
-    default: Try([&] { tools::ReadPolicy(path); }); break;
+    case 5: Try([&] { protocols::ReadStand(path); }); break;
+    default: Try([&] { protocols::ReadPolicy(path); }); break;
   }
 }
 

@@ -1,4 +1,4 @@
-#include "tools/angle_bound.h"
+#include "learning/protocols/angle_bound.h"
 
 #include <cmath>
 #include <cstdlib>
@@ -6,7 +6,7 @@
 #include "learning/kick_actions.h"
 #include "learning/rng.h"
 
-namespace tools {
+namespace protocols {
 
 std::vector<int> BoundCandidates(const learning::FieldGrid& grid, int block, int stride,
                                  double half_width_m) {
@@ -22,25 +22,24 @@ std::vector<int> BoundCandidates(const learning::FieldGrid& grid, int block, int
   return actions;
 }
 
-AngleBound BestFixedAngle(sim::KickContext& ctx, const Stand& stand, const learning::FieldGrid& grid,
-                          int block, int kicks, int stride, std::uint64_t seed, int jobs) {
+AngleBound BestFixedAngle(KickMdp& mdp, int block, int kicks, int stride, std::uint64_t seed, int jobs) {
+  const learning::FieldGrid& grid = mdp.Grid();
   // the mouth (2.1 m wide) plus 1 m beyond each post: the goalie's dive covers up to ~1 m
   const std::vector<int> actions = BoundCandidates(grid, block, stride, 1.05 + 1.0);
   // `kicks` single kicks of each action in `of`, the k-th of round `round` seeded by (round, a, k)
   auto goals_of = [&](const std::vector<int>& of, std::uint64_t round) {
-    std::vector<sim::KickScenario> scenarios;
+    std::vector<MdpKick> batch;
     for (int a : of)
       for (int k = 0; k < kicks; ++k) {
         const std::uint64_t stream = (round << 40) ^ (static_cast<std::uint64_t>(a) << 20) ^ k;
         learning::Rng rng(learning::Rng::ForStream(seed, stream).NextU64());
         const auto ball = grid.UniformPointIn(block, rng);
-        scenarios.push_back(ScenarioFor(stand, ball.x(), ball.y(), learning::AngleOfAction(a),
-                                        rng.NextU64()));
+        batch.push_back({ball.x(), ball.y(), learning::AngleOfAction(a), rng.NextU64()});
       }
-    const auto outcomes = sim::RunKicks(ctx, scenarios, jobs);
+    const auto transitions = mdp.Transitions(batch, jobs);
     std::vector<int> goals(of.size(), 0);
-    for (std::size_t i = 0; i < outcomes.size(); ++i)
-      if (ToLite(outcomes[i]).terminal == learning::KickTerminal::kGoal) ++goals[i / kicks];
+    for (std::size_t i = 0; i < transitions.size(); ++i)
+      if (transitions[i].terminal == learning::KickTerminal::kGoal) ++goals[i / kicks];
     return goals;
   };
   const std::vector<int> goals = goals_of(actions, 0);
@@ -63,4 +62,4 @@ AngleBound BestFixedAngle(sim::KickContext& ctx, const Stand& stand, const learn
   return bound;
 }
 
-}  // namespace tools
+}  // namespace protocols

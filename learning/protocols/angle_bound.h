@@ -7,10 +7,9 @@
 #include <vector>
 
 #include "learning/field_grid.h"
-#include "sim/kick_batch.h"
-#include "tools/scoring.h"
+#include "learning/protocols/kick_mdp.h"
 
-namespace tools {
+namespace protocols {
 
 struct AngleBound {
   double best_rate = 0;      // percent of single kicks that scored with the best angle
@@ -28,7 +27,6 @@ struct AngleBound {
 // `kicks` fresh kicks with the best angle
 std::vector<int> BoundCandidates(const learning::FieldGrid& grid, int block, int stride,
                                  double half_width_m);
-AngleBound BestFixedAngle(sim::KickContext& ctx, const Stand& stand, const learning::FieldGrid& grid,
-                          int block, int kicks, int stride, std::uint64_t seed, int jobs);
+AngleBound BestFixedAngle(KickMdp& mdp, int block, int kicks, int stride, std::uint64_t seed, int jobs);
 
-}  // namespace tools
+}  // namespace protocols

@@ -1,10 +1,10 @@
-#include "tools/policy_file.h"
+#include "learning/protocols/policy_file.h"
 
 #include "learning/kick_actions.h"
-#include "robot_models/input_error.h"
+#include "core/error.h"
 #include "sim/input_bounds.h"
 
-namespace tools {
+namespace protocols {
 
 void WritePolicy(const std::string& path, const learning::QLearner& learner,
                  const std::vector<int>& start_blocks, const Stand& stand,
@@ -111,7 +111,7 @@ learning::QLearner ReadLearnerCheckpoint(const std::string& path, const nlohmann
   // a resumed run must be the run that made the checkpoint: its seed and every setting, the
   // episode count included (its table would match no fresh run otherwise)
   if (c.header.seed != seed)
-    throw robot_models::InputError(path + ": field created_by.seed: the checkpoint was made with seed " +
+    throw core::InputError(path + ": field created_by.seed: the checkpoint was made with seed " +
                                    std::to_string(c.header.seed) + ", this run has --seed " +
                                    std::to_string(seed) + " (expected the same seed to resume)");
   if (c.header.config != config) {
@@ -125,12 +125,12 @@ learning::QLearner ReadLearnerCheckpoint(const std::string& path, const nlohmann
     }
     for (const auto& [key, value] : c.header.config.items())
       if (!config.contains(key)) diff += (diff.empty() ? "" : "; ") + key + ": checkpoint " + value.dump() + ", this run (none)";
-    throw robot_models::InputError(path + ": field created_by.config: the checkpoint was made with "
+    throw core::InputError(path + ": field created_by.config: the checkpoint was made with "
                                    "other settings than this run (" + diff + "); expected the same "
                                    "settings to resume");
   }
   if (!c.table)
-    throw robot_models::InputError(path + ": field payload.q_table: expected the Q-table sidecar");
+    throw core::InputError(path + ": field payload.q_table: expected the Q-table sidecar");
   learning::QLearnerState s = ReadLearnerState(path, config, c.payload);
   s.num_states = c.table->NumStates();
   s.num_actions = c.table->NumActions();
@@ -138,8 +138,8 @@ learning::QLearner ReadLearnerCheckpoint(const std::string& path, const nlohmann
   s.visits = c.table->VisitCounts();
   try {
     return learning::QLearner::FromState(s);
-  } catch (const robot_models::InputError& e) {
-    throw robot_models::InputError(path + ": payload: " + e.what());
+  } catch (const core::InputError& e) {
+    throw core::InputError(path + ": payload: " + e.what());
   }
 }
 
@@ -210,4 +210,4 @@ learning::QLearnerState ReadLearnerState(const std::string& path, const nlohmann
   return s;
 }
 
-}  // namespace tools
+}  // namespace protocols

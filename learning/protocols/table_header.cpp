@@ -1,15 +1,15 @@
-#include "tools/table_util.h"
+#include "learning/protocols/table_header.h"
 
 #include "sim/physics_fingerprint.h"
-#include "tools/commands.h"
 
-namespace tools {
+namespace protocols {
 
 learning::TableHeader MakeHeader(learning::TableKind kind, std::uint64_t seed,
-                                 const nlohmann::json& config, const sim::KickContext& context) {
+                                 const nlohmann::json& config, const sim::KickContext& context,
+                                 const std::string& command_line) {
   learning::TableHeader h;
   h.kind = kind;
-  h.command_line = CommandLine();
+  h.command_line = command_line;
   h.seed = seed;
   h.config = config;
   h.physics_fingerprint = sim::PhysicsFingerprint(context);
@@ -33,4 +33,4 @@ sim::KickContextOptions ContextFromConfig(const learning::StrictObject& config) 
   return o;
 }
 
-}  // namespace tools
+}  // namespace protocols

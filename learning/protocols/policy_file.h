@@ -6,9 +6,9 @@
 
 #include "learning/q_learning.h"
 #include "learning/table_file.h"
-#include "tools/scoring.h"
+#include "learning/protocols/stand.h"
 
-namespace tools {
+namespace protocols {
 
 struct Policy {
   learning::TableHeader header;
@@ -19,7 +19,7 @@ struct Policy {
   nlohmann::json payload;
 };
 
-// `evaluated`: the fixed-seed greedy check of tools/policy_eval.h
+// `evaluated`: the fixed-seed greedy check of learning/protocols/greedy_check.h
 void WritePolicy(const std::string& path, const learning::QLearner& learner,
                  const std::vector<int>& start_blocks, const Stand& stand,
                  const nlohmann::json& evaluated, const learning::TableHeader& header);
@@ -37,4 +37,4 @@ learning::QLearner ReadLearnerCheckpoint(const std::string& path, const nlohmann
 learning::QLearnerState ReadLearnerState(const std::string& path, const nlohmann::json& config,
                                          const nlohmann::json& payload);
 
-}  // namespace tools
+}  // namespace protocols

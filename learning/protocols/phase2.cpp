@@ -1,0 +1,91 @@
+#include "learning/protocols/phase2.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <optional>
+
+#include "core/progress.h"
+#include "learning/kick_actions.h"
+#include "learning/protocols/policy_file.h"
+#include "learning/protocols/table3_points.h"
+#include "learning/protocols/table_header.h"
+#include "learning/rng.h"
+
+namespace protocols {
+
+std::uint64_t Phase2KickSeed(std::uint64_t seed, std::int64_t episode, int kick) {
+  return learning::Rng::ForStream(seed ^ 0x9e3779b97f4a7c15ULL,
+                                  static_cast<std::uint64_t>(episode) * 64 + kick)
+      .NextU64();
+}
+
+nlohmann::json Phase2Config(const Phase2Options& o, const KickMdp& mdp) {
+  const Stand& stand = mdp.GetStand();
+  const learning::QLearnerConfig& cfg = o.learner;
+  nlohmann::json config = ContextConfig(mdp.Context().Options());
+  config["stand"] = {{"radius_m", stand.radius_m}, {"offset_m", stand.offset_m},
+                     {"physics_fingerprint", stand.fingerprint}};
+  config["blocks"] = o.blocks;
+  config["episodes"] = o.episodes;
+  config["epsilon"] = cfg.epsilon;
+  config["gamma"] = cfg.gamma;
+  if (cfg.alpha_by_visits) config["alpha"] = "visits";
+  else config["alpha"] = cfg.alpha;
+  config["initial_q"] = cfg.initial_q;
+  config["start_mouth_q"] = cfg.start_mouth_q;
+  config["batch_size"] = cfg.batch_size;
+  config["max_kicks_per_episode"] = cfg.max_kicks_per_episode;
+  config["actions"] = learning::kNumActions;
+  config["grid"] = {mdp.Grid().Columns(), mdp.Grid().Rows()};
+  config["eval_kicks"] = o.eval_kicks;
+  return config;
+}
+
+Phase2Result RunPhase2(KickMdp& mdp, const Phase2Options& o) {
+  learning::ValidateQLearnerConfig(o.learner);
+  const std::vector<int> blocks = ParseBlocks(o.blocks, mdp.Grid());
+  const nlohmann::json config = Phase2Config(o, mdp);
+  sim::KickContext& ctx = mdp.Context();
+  learning::QLearner learner = o.resume ? ReadLearnerCheckpoint(o.checkpoint, config, o.seed)
+                                        : learning::QLearner(o.learner, mdp.Grid(), blocks, o.seed);
+  const core::Progress progress(o.progress);
+  const std::int64_t at_start = learner.EpisodesCompleted();
+  std::int64_t next_checkpoint =
+      o.checkpoint_every > 0 ? (at_start / o.checkpoint_every + 1) * o.checkpoint_every : -1;
+  while (!learner.Done(o.episodes)) {
+    const auto requests = learner.ProposeKicks(o.episodes);
+    if (requests.empty()) break;
+    std::vector<MdpKick> kicks;
+    for (const auto& r : requests)
+      kicks.push_back({r.ball_x, r.ball_y, r.angle, Phase2KickSeed(o.seed, r.episode, r.kick)});
+    learner.ApplyOutcomes(mdp.Transitions(kicks, o.jobs));
+    if (next_checkpoint > 0 && learner.EpisodesCompleted() >= next_checkpoint) {
+      WriteLearnerCheckpoint(o.checkpoint, learner, MakeHeader(learning::TableKind::kCheckpoint,
+                                                               o.seed, config, ctx, o.command_line));
+      next_checkpoint += o.checkpoint_every;
+    }
+    char line[200];
+    std::snprintf(line, sizeof line,
+                  "phase2: episodes %lld/%lld  kicks %lld  goal rate (last 100) %.1f %%",
+                  static_cast<long long>(learner.EpisodesCompleted()),
+                  static_cast<long long>(o.episodes), static_cast<long long>(learner.Kicks()),
+                  100.0 * learner.RecentGoalRate());
+    progress.Report(line, static_cast<double>(learner.EpisodesCompleted() - at_start),
+                    static_cast<double>(o.episodes - at_start));
+  }
+  // a fixed-seed greedy check per start block (at most 64), for `kicklab regress`
+  const std::vector<int> check_blocks(blocks.begin(),
+                                      blocks.begin() + std::min<std::size_t>(blocks.size(), 64));
+  std::vector<GreedyCheck> evaluated =
+      CheckGreedy(mdp, learner.Table(), check_blocks, o.eval_kicks, o.seed, o.jobs);
+  return Phase2Result{std::move(learner), blocks, std::move(evaluated), config};
+}
+
+void WritePhase2Policy(const std::string& path, const Phase2Result& r, const KickMdp& mdp,
+                       std::uint64_t seed, const std::string& command_line) {
+  WritePolicy(path, r.learner, r.start_blocks, mdp.GetStand(), GreedyChecksJson(r.evaluated),
+              MakeHeader(learning::TableKind::kPolicy, seed, r.config,
+                         mdp.Context(), command_line));
+}
+
+}  // namespace protocols

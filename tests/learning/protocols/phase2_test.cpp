@@ -1,0 +1,97 @@
+#include "learning/protocols/phase2.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "core/error.h"
+#include "learning/protocols/policy_file.h"
+#include "learning/protocols/stand.h"
+#include "tests/learning/protocols/protocols_fixture.h"
+
+namespace protocols {
+namespace {
+
+nlohmann::json ReadJson(const std::string& path) { return nlohmann::json::parse(std::ifstream(path)); }
+
+Phase2Options GoldenOptions() {
+  Phase2Options o;  // scripts/make_golden.sh's phase 2
+  o.blocks = "12,0;12,2";
+  o.episodes = 8;
+  o.learner.batch_size = 4;
+  o.eval_kicks = 4;
+  o.seed = 7;
+  o.jobs = 2;
+  return o;
+}
+
+TEST(Phase2Test, ReproducesTheGoldenPolicy) {
+  KickMdp mdp(testing::CachedContext(sim::GoalieMode::kStanding),
+              ReadStand(testing::Golden("kick_stand.json")));
+  const Phase2Result r = RunPhase2(mdp, GoldenOptions());
+  EXPECT_EQ(r.learner.EpisodesCompleted(), 8);
+  ASSERT_EQ(r.evaluated.size(), 2u);
+  const std::string out = testing::TempDir("phase2") + "/policy.json";
+  const nlohmann::json golden = ReadJson(testing::Golden("policy.json"));
+  WritePhase2Policy(out, r, mdp, 7, golden["created_by"]["command_line"]);
+  const nlohmann::json now = ReadJson(out);
+  EXPECT_EQ(now["created_by"], golden["created_by"]);
+  auto payload = now["payload"], golden_payload = golden["payload"];
+  // the sidecar's name is the hash of its bytes: the same name is the same Q-table
+  EXPECT_EQ(payload, golden_payload);
+  const Policy back = ReadPolicy(out);
+  const Policy gold = ReadPolicy(testing::Golden("policy.json"));
+  EXPECT_EQ(back.table.Values(), gold.table.Values());
+  EXPECT_EQ(back.start_blocks, r.start_blocks);
+}
+
+TEST(Phase2Test, ResumesOnlyTheRunThatWroteTheCheckpoint) {
+  KickMdp mdp(testing::CachedContext(), Stand{});
+  Phase2Options o;
+  o.blocks = "12,0";
+  o.episodes = 4;
+  o.learner.batch_size = 2;
+  o.learner.max_kicks_per_episode = 2;
+  o.eval_kicks = 1;
+  o.jobs = 1;
+  o.checkpoint = testing::TempDir("phase2_resume") + "/p.json.checkpoint.json";
+  o.checkpoint_every = 2;
+  const Phase2Result straight = RunPhase2(mdp, o);
+  ASSERT_TRUE(std::filesystem::exists(o.checkpoint));
+  o.resume = true;
+  const Phase2Result resumed = RunPhase2(mdp, o);  // the checkpoint holds the finished run
+  EXPECT_EQ(resumed.learner.EpisodesCompleted(), straight.learner.EpisodesCompleted());
+  EXPECT_EQ(resumed.learner.Table().Values(), straight.learner.Table().Values());
+  EXPECT_EQ(resumed.learner.Kicks(), straight.learner.Kicks());
+  o.episodes = 6;  // the episode count is part of the run
+  try {
+    RunPhase2(mdp, o);
+    FAIL();
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("episodes: checkpoint 4, this run 6"), std::string::npos) << e.what();
+  }
+  o.episodes = 4;
+  o.seed = 8;
+  EXPECT_THROW(RunPhase2(mdp, o), core::InputError);
+}
+
+TEST(Phase2Test, BadSettingsFailBeforeAnyKick) {
+  KickMdp mdp(testing::CachedContext(), Stand{});
+  Phase2Options o;
+  o.learner.epsilon = 2;
+  EXPECT_THROW(RunPhase2(mdp, o), core::InputError);
+  o = Phase2Options{};
+  o.blocks = "99,0";
+  EXPECT_THROW(RunPhase2(mdp, o), core::InputError);
+}
+
+TEST(Phase2Test, KickSeedsDependOnEpisodeAndKickOnly) {
+  EXPECT_EQ(Phase2KickSeed(1, 5, 2), Phase2KickSeed(1, 5, 2));
+  EXPECT_NE(Phase2KickSeed(1, 5, 2), Phase2KickSeed(1, 5, 3));
+  EXPECT_NE(Phase2KickSeed(1, 5, 2), Phase2KickSeed(2, 5, 2));
+}
+
+}  // namespace
+}  // namespace protocols

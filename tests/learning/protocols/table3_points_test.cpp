@@ -1,0 +1,55 @@
+#include "learning/protocols/table3_points.h"
+
+#include <gtest/gtest.h>
+
+#include "core/error.h"
+#include "learning/protocols/table3.h"
+
+namespace protocols {
+namespace {
+
+TEST(Table3PointsTest, FourteenPointsInDistinctBlocks) {
+  const learning::FieldGrid grid;
+  const auto blocks = ParseBlocks("table3", grid);
+  ASSERT_EQ(blocks.size(), 14u);
+  for (std::size_t i = 0; i < blocks.size(); ++i)
+    for (std::size_t j = i + 1; j < blocks.size(); ++j) EXPECT_NE(blocks[i], blocks[j]);
+  EXPECT_EQ(ParseBlocks("all", grid).size(), static_cast<std::size_t>(grid.NumBlocks()));
+}
+
+TEST(Table3PointsTest, PointListsInTheOrderGiven) {
+  const learning::FieldGrid grid;
+  EXPECT_EQ(ParseBlocks("12,2;12,0", grid),
+            (std::vector<int>{grid.BlockOf(12, 2), grid.BlockOf(12, 0)}));
+}
+
+TEST(Table3PointsTest, BadSpecsNameTheFlag) {
+  const learning::FieldGrid grid;
+  try {
+    ParseBlocks("40,0", grid);
+    FAIL();
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("--blocks: point 40,0 is off the field"), std::string::npos);
+  }
+  EXPECT_THROW(ParseBlocks("12", grid), core::InputError);
+  EXPECT_THROW(ParseBlocks("", grid), core::InputError);
+  try {
+    ParseBlocks("x", grid, "payload.blocks");
+    FAIL();
+  } catch (const core::InputError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind("payload.blocks: ", 0), 0u) << e.what();
+  }
+}
+
+TEST(Table3PointsTest, SelectsOnlyTable3Points) {
+  const learning::FieldGrid grid;
+  EXPECT_EQ(SelectTable3Points("", grid).size(), 14u);
+  const auto two = SelectTable3Points("13,2;10,0", grid);
+  ASSERT_EQ(two.size(), 2u);
+  EXPECT_EQ(two[0].paper_successful_sets, 135);
+  EXPECT_EQ(two[1].paper_successful_sets, 44);
+  EXPECT_THROW(SelectTable3Points("0,0", grid), core::InputError);
+}
+
+}  // namespace
+}  // namespace protocols
