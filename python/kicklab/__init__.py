@@ -21,17 +21,15 @@ from typing import Any, Optional, Sequence
 
 import numpy as np
 
-# the package's own data (robot, meshes, skills): the C++ data lookup reads KICKLAB_DATA_DIR first,
-# so an installed kicklab runs from any directory; a value the user set wins
-_DATA_DIR = Path(__file__).resolve().parent / "data"
-if _DATA_DIR.is_dir():
-    os.environ.setdefault("KICKLAB_DATA_DIR", str(_DATA_DIR))
-
-from . import _core  # noqa: E402  (after the data hook)
+# the package's own data (robot, meshes, skills) is in kicklab_data/ beside the extension module,
+# where the C++ run-time lookup (core/data_path.h) finds it, so an installed kicklab runs from any
+# directory; KICKLAB_DATA_DIR, when set, comes first
+from . import _core
 
 __all__ = [
     "NUM_ACTIONS", "KickResult", "Table", "kick", "render_kick", "read_table", "write_table",
-    "angle_of_action", "data_dir", "__version__",
+    "angle_of_action", "data_dir", "phase1", "Phase1Result", "train", "TrainResult", "evaluate",
+    "Table3Result", "__version__",
 ]
 
 __version__: str = _core.program_version()
@@ -41,8 +39,9 @@ GOALIES = ("none", "standing", "diving")
 
 
 def data_dir() -> Path:
-    """The folder the C++ side reads the robot, meshes and skills from (KICKLAB_DATA_DIR)."""
-    return Path(os.environ.get("KICKLAB_DATA_DIR", str(_DATA_DIR)))
+    """The folder the C++ side reads the robot, meshes and skills from: $KICKLAB_DATA_DIR if
+    set, else the package's kicklab_data/ (the first of core::DataDirs() holding the robot)."""
+    return Path(_core.data_path("robot_models/nao_type4.urdf")).parent.parent
 
 
 # --- argument checks: ValueError naming the argument and what was expected ---------------------
@@ -204,3 +203,131 @@ def write_table(path: str | os.PathLike[str], table: Table) -> None:
     _core.write_table(os.fspath(path), table.kind, payload,
                       _integer("seed", table.seed, 0, _SEED_MAX), config, str(table.command_line),
                       str(table.physics_fingerprint), table.q_values)
+
+
+# --- the paper's experiments (C++: learning/protocols) ------------------------------------------
+
+@dataclass(frozen=True)
+class Phase1Result:
+    """Phase 1 (simulated annealing of the stand): the best (radius, offset), its fitness in the
+    search, the optimum's statistics over fresh kicks (``kick --json``'s object) and the search
+    trace, one row per evaluation with the columns TRACE_COLUMNS."""
+
+    radius: float
+    offset: float
+    best_fitness: float
+    evaluations: int
+    at_optimum: dict[str, Any]
+    trace: np.ndarray
+    wall_s: float
+    TRACE_COLUMNS = ("iteration", "temperature", "candidate_radius", "candidate_offset",
+                     "candidate_fitness", "accepted", "current_radius", "current_offset",
+                     "current_fitness", "best_radius", "best_offset", "best_fitness")
+
+
+def phase1(skill: str | os.PathLike[str] = "ut", iterations: int = 40, kicks: int = 10,
+           final_kicks: int = 100, seed: int = 1, jobs: int = 0,
+           out: Optional[str | os.PathLike[str]] = None) -> Phase1Result:
+    """Phase 1 as ``kicklab phase1``: ``iterations`` annealing moves, each stand judged on
+    ``kicks`` kicks (common random numbers), the optimum re-measured on ``final_kicks`` fresh
+    kicks. ``out``: also write the phase-1 table (and its trace CSV beside it)."""
+    d = _core.phase1(_skill(skill), _integer("iterations", iterations, 1, 100_000),
+                     _integer("kicks", kicks, 1, 10_000),
+                     _integer("final_kicks", final_kicks, 1, 100_000),
+                     _integer("seed", seed, 0, _SEED_MAX), _integer("jobs", jobs, 0, 1024),
+                     "" if out is None else os.fspath(out))
+    return Phase1Result(**d)
+
+
+@dataclass(frozen=True)
+class TrainResult:
+    """Phase 2 (tabular Q-learning of the kick angle): the Q-table over the 60 x 30 grid's blocks
+    plus the goal and fail states, (1802, 361); the run's counts; the greedy checks per start
+    block (what ``kicklab regress`` repeats) and the config the policy file records."""
+
+    q_values: np.ndarray
+    q_visits: np.ndarray
+    start_blocks: list[int]
+    episodes: int
+    kicks: int
+    goals: int
+    fails: int
+    capped: int
+    greedy_checks: list[dict[str, Any]]
+    config: dict[str, Any]
+
+    def greedy_angle(self, x: float, y: float) -> float:
+        """The learned kick angle (rad) for a ball at (x, y)."""
+        b = _core.block_of(_number("x", x), _number("y", y))
+        if b < 0:
+            raise ValueError(f"x, y: ({x}, {y}) is off the field")
+        return angle_of_action(int(np.argmax(self.q_values[b])))
+
+
+def train(stand: Optional[str | os.PathLike[str]] = None, skill: str = "ut",
+          radius: float = 0.202, offset: float = 0.053, goalie: str = "diving",
+          blocks: str = "table3", episodes: int = 2000, epsilon: float = 0.1,
+          gamma: float = 0.9, alpha: float | str = 1.0, initial_q: float = 0.0,
+          start_mouth_q: float = 0.0, max_kicks: int = 10, batch_size: int = 16, seed: int = 1,
+          jobs: int = 0, cached_wind_up: bool = True, eval_kicks: int = 20,
+          out: Optional[str | os.PathLike[str]] = None) -> TrainResult:
+    """Phase 2 as ``kicklab phase2``: Q-learning from the start ``blocks`` (table3, all or
+    "X,Y;X,Y") against ``goalie``, from the stand of a phase-1 table (``stand``) or the given
+    skill, radius and offset. ``alpha="visits"`` is the running mean 1/n(s,a). ``out``: also
+    write the policy table (with its Q-table sidecar), which ``evaluate`` reads."""
+    if stand is not None:
+        t = read_table(stand, "phase1")
+        skill, radius, offset = t.config["skill"], t.payload["radius_m"], t.payload["offset_m"]
+    by_visits = alpha == "visits"
+    a = 1.0 if by_visits else _number("alpha", alpha)
+    if not by_visits and not 0 < a <= 1:
+        raise ValueError(f"alpha: expected a number in (0, 1] or 'visits', got {alpha!r}")
+    if not isinstance(blocks, str):
+        raise ValueError(f"blocks: expected table3, all or 'X,Y[;X,Y...]', got {blocks!r}")
+    d = _core.phase2(_skill(skill), _number("radius", radius), _number("offset", offset),
+                     _choice("goalie", goalie, GOALIES), blocks,
+                     _integer("episodes", episodes, 1, 2**40), _number("epsilon", epsilon),
+                     _number("gamma", gamma), a, by_visits, _number("initial_q", initial_q),
+                     _number("start_mouth_q", start_mouth_q),
+                     _integer("max_kicks", max_kicks, 1, 100),
+                     _integer("batch_size", batch_size, 1, 4096),
+                     _integer("seed", seed, 0, _SEED_MAX), _integer("jobs", jobs, 0, 1024),
+                     bool(cached_wind_up), _integer("eval_kicks", eval_kicks, 0, 100_000),
+                     "" if out is None else os.fspath(out))
+    d["greedy_checks"] = json.loads(d["greedy_checks"])
+    d["config"] = json.loads(d["config"])
+    return TrainResult(**d)
+
+
+@dataclass(frozen=True)
+class Table3Result:
+    """Table III: per point, the successful parameter sets and the learned and hand-coded
+    success rates (percent), as the report table's payload holds them; ``markdown`` is the
+    report beside the paper's numbers."""
+
+    goalie: str
+    points: list[dict[str, Any]]
+    markdown: str
+    payload: dict[str, Any]
+
+
+def evaluate(policy: str | os.PathLike[str], goalie: Optional[str] = None, points: str = "",
+             set_kicks: int = 10, test_kicks: int = 100, max_kicks: int = 10,
+             angle_bound_kicks: int = 0, seed: int = 1, jobs: int = 0,
+             cached_wind_up: bool = True,
+             out: Optional[str | os.PathLike[str]] = None) -> Table3Result:
+    """Table III as ``kicklab evaluate --table3``, for the policy table at ``policy`` (its stand,
+    skill and, unless ``goalie`` is given, its goalie); ``points``: a subset "X,Y;X,Y" of the 14
+    points (all by default). ``out``: also write the report table."""
+    if not isinstance(points, str):
+        raise ValueError(f"points: expected 'X,Y[;X,Y...]' of Table III points, got {points!r}")
+    d = _core.evaluate(os.fspath(policy), "" if goalie is None else _choice("goalie", goalie, GOALIES),
+                       points, _integer("set_kicks", set_kicks, 1, 1000),
+                       _integer("test_kicks", test_kicks, 1, 100_000),
+                       _integer("max_kicks", max_kicks, 1, 100),
+                       _integer("angle_bound_kicks", angle_bound_kicks, 0, 100_000),
+                       _integer("seed", seed, 0, _SEED_MAX), _integer("jobs", jobs, 0, 1024),
+                       bool(cached_wind_up), "" if out is None else os.fspath(out))
+    payload = json.loads(d["payload"])
+    return Table3Result(goalie=payload["goalie"], points=payload["points"],
+                        markdown=d["markdown"], payload=payload)

@@ -19,14 +19,22 @@
 #include "learning/kick_actions.h"
 #include "learning/reward.h"
 #include "learning/rng.h"
+#include "learning/protocols/greedy_check.h"
+#include "learning/protocols/kick_mdp.h"
+#include "learning/protocols/phase1.h"
+#include "learning/protocols/phase2.h"
+#include "learning/protocols/policy_file.h"
+#include "learning/protocols/stand.h"
+#include "learning/protocols/table3.h"
+#include "learning/protocols/table_header.h"
 #include "learning/table_file.h"
 #include "render/renderer.h"
-#include "robot_models/input_error.h"
+#include "core/data_path.h"
+#include "core/error.h"
 #include "sim/input_bounds.h"
 #include "sim/kick_batch.h"
 #include "sim/kick_stats.h"
 #include "tools/render_scenes.h"
-#include "tools/scoring.h"
 
 namespace py = pybind11;
 
@@ -54,7 +62,7 @@ py::array_t<double> Points(const std::vector<Eigen::Vector3d>& points) {
 
 void CheckJobs(int jobs) {
   if (jobs < 0 || jobs > 1024)
-    throw robot_models::InputError("jobs: expected 0 (all cores) .. 1024, got " +
+    throw core::InputError("jobs: expected 0 (all cores) .. 1024, got " +
                                    std::to_string(jobs));
 }
 
@@ -75,7 +83,7 @@ sim::KickScenario CheckedScenario(double radius, double offset, double angle, do
 
 sim::GoalieMode Goalie(const std::string& goalie) {
   if (goalie != "none" && goalie != "standing" && goalie != "diving")
-    throw robot_models::InputError("goalie: '" + goalie + "': expected none, standing or diving");
+    throw core::InputError("goalie: '" + goalie + "': expected none, standing or diving");
   return sim::ParseGoalieMode(goalie);
 }
 
@@ -135,10 +143,10 @@ py::tuple Kick(const std::string& skill, double radius, double offset, double an
                bool noise, bool cached_wind_up, bool trajectories) {
   const sim::KickScenario base = CheckedScenario(radius, offset, angle, ball_x, ball_y);
   if (trials < 1 || trials > 1000000)
-    throw robot_models::InputError("trials: expected 1 .. 1000000, got " + std::to_string(trials));
+    throw core::InputError("trials: expected 1 .. 1000000, got " + std::to_string(trials));
   CheckJobs(jobs);
   if (trajectories && cached_wind_up)
-    throw robot_models::InputError(
+    throw core::InputError(
         "trajectories: a recorded kick is simulated exactly; expected cached_wind_up=False");
   std::vector<sim::KickScenario> scenarios;
   for (int t = 0; t < trials; ++t) {
@@ -181,9 +189,9 @@ py::array_t<std::uint8_t> RenderKick(const std::string& skill, double radius, do
     known = known || n == camera;
     names += (names.empty() ? "" : ", ") + n;
   }
-  if (!known) throw robot_models::InputError("camera: '" + camera + "': expected one of " + names);
+  if (!known) throw core::InputError("camera: '" + camera + "': expected one of " + names);
   if (width < 16 || width > 4096 || height < 16 || height > 4096)
-    throw robot_models::InputError("width, height: expected 16 .. 4096 pixels each, got " +
+    throw core::InputError("width, height: expected 16 .. 4096 pixels each, got " +
                                    std::to_string(width) + " x " + std::to_string(height));
   render::Image image;
   {
@@ -195,7 +203,7 @@ py::array_t<std::uint8_t> RenderKick(const std::string& skill, double radius, do
     const sim::KickOutcome out = ctx.Run(sc);
     const int cycles = static_cast<int>(out.ball_path.size());
     if (cycle < -1 || cycle >= cycles)
-      throw robot_models::InputError("cycle: expected -1 (the whole kick) or 0 .. " +
+      throw core::InputError("cycle: expected -1 (the whole kick) or 0 .. " +
                                      std::to_string(cycles - 1) + ", got " + std::to_string(cycle));
     const sim::FieldSpec& field = ctx.GetWorld().Field();
     render::Scene scene = tools::KickScene(out, ctx.GetWorld().Model(), field, cycle);
@@ -214,7 +222,7 @@ learning::TableKind KindOf(const std::string& name) {
   for (auto k : {learning::TableKind::kPhase1, learning::TableKind::kPolicy,
                  learning::TableKind::kReport, learning::TableKind::kCheckpoint})
     if (learning::KindName(k) == name) return k;
-  throw robot_models::InputError("kind: '" + name +
+  throw core::InputError("kind: '" + name +
                                  "': expected phase1, policy, report or checkpoint");
 }
 
@@ -236,7 +244,7 @@ std::pair<int, int> TableDims(const std::string& path, const nlohmann::json& pay
   if (q == payload.end() || !q->is_object() || !q->contains("num_states") ||
       !q->contains("num_actions") || !(*q)["num_states"].is_number_integer() ||
       !(*q)["num_actions"].is_number_integer())
-    throw robot_models::InputError(path + ": field payload.q_table: expected an object with "
+    throw core::InputError(path + ": field payload.q_table: expected an object with "
                                    "integer num_states and num_actions");
   return {(*q)["num_states"].get<int>(), (*q)["num_actions"].get<int>()};
 }
@@ -293,16 +301,16 @@ void WriteTableFile(const std::string& path, const std::string& kind_name,
   const auto parse = [](const std::string& field, const std::string& text) {
     nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
     if (j.is_discarded() || !j.is_object())
-      throw robot_models::InputError(field + ": expected a JSON object (a dict)");
+      throw core::InputError(field + ": expected a JSON object (a dict)");
     return j;
   };
   h.config = parse("config", config_json);
   const nlohmann::json payload = parse("payload", payload_json);
   const bool tabled = h.kind == learning::TableKind::kPolicy || h.kind == learning::TableKind::kCheckpoint;
   if (q_values && !tabled)
-    throw robot_models::InputError("q_values: only a policy or a checkpoint holds a Q-table");
+    throw core::InputError("q_values: only a policy or a checkpoint holds a Q-table");
   if (h.kind == learning::TableKind::kPolicy && !q_values)
-    throw robot_models::InputError("q_values: a policy needs its Q-table, a (states, actions) array");
+    throw core::InputError("q_values: a policy needs its Q-table, a (states, actions) array");
   if (!q_values) {
     if (h.kind == learning::TableKind::kCheckpoint)
       learning::WriteCheckpoint(path, h, payload, nullptr);
@@ -311,7 +319,7 @@ void WriteTableFile(const std::string& path, const std::string& kind_name,
     return;
   }
   if (q_values->ndim() != 2)
-    throw robot_models::InputError("q_values: expected a (states, actions) array");
+    throw core::InputError("q_values: expected a (states, actions) array");
   const auto states = static_cast<int>(q_values->shape(0));
   const auto actions = static_cast<int>(q_values->shape(1));
   std::vector<double> values(q_values->data(), q_values->data() + q_values->size());
@@ -324,57 +332,194 @@ void WriteTableFile(const std::string& path, const std::string& kind_name,
     learning::WriteCheckpoint(path, h, payload, &table);
 }
 
-// The phase-2 MDP over one KickContext: a kick from (ball_x, ball_y) at `angle` → the transition
-// (goal, fail, or the next block), the reward (Eq. 4) and the kick's range and offset.
+// ---- the paper's experiments (learning/protocols) ----------------------------------------------
+
+const char* const kPythonCommand = "kicklab (Python)";
+
+protocols::Stand StandOf(const std::string& skill, double radius, double offset) {
+  sim::CheckRadius("radius", radius);
+  sim::CheckOffset("offset", offset);
+  protocols::Stand s;
+  s.radius_m = radius;
+  s.offset_m = offset;
+  s.skill = skill;
+  return s;
+}
+
+py::dict StatsDict(const sim::KickStats& stats) {
+  return py::module_::import("json").attr("loads")(sim::KickStatsJson(stats).dump());
+}
+
+py::dict Phase1(const std::string& skill, int iterations, int kicks, int final_kicks,
+                std::uint64_t seed, int jobs, const std::string& out) {
+  CheckJobs(jobs);
+  protocols::Phase1Options o;
+  o.iterations = iterations;
+  o.kicks = kicks;
+  o.final_kicks = final_kicks;
+  o.seed = seed;
+  o.jobs = jobs;
+  protocols::Phase1Result r;
+  {
+    py::gil_scoped_release release;
+    sim::KickContextOptions co;
+    co.skill = skill;
+    sim::KickContext ctx(co);
+    r = protocols::RunPhase1(ctx, o);
+    if (!out.empty()) protocols::WritePhase1(out, o, r, ctx, kPythonCommand);
+  }
+  std::vector<double> trace;
+  for (const auto& row : r.search.trace)
+    trace.insert(trace.end(), {static_cast<double>(row.iteration), row.temperature,
+                               row.candidate.x(), row.candidate.y(), row.candidate_fitness,
+                               row.accepted ? 1.0 : 0.0, row.current.x(), row.current.y(),
+                               row.current_fitness, row.best.x(), row.best.y(), row.best_fitness});
+  py::dict d;
+  d["radius"] = r.search.best.x();
+  d["offset"] = r.search.best.y();
+  d["best_fitness"] = r.search.best_fitness;
+  d["evaluations"] = r.search.evaluations;
+  d["trace"] = Matrix(trace, static_cast<py::ssize_t>(r.search.trace.size()), 12);
+  d["at_optimum"] = StatsDict(r.at_optimum);
+  d["wall_s"] = r.wall_s;
+  return d;
+}
+
+// phase 2 from a stand against a goalie; `out`: also the policy table (and its checkpoint)
+py::dict Phase2(const std::string& skill, double radius, double offset, const std::string& goalie,
+                const std::string& blocks, std::int64_t episodes, double epsilon, double gamma,
+                double alpha, bool alpha_by_visits, double initial_q, double start_mouth_q,
+                int max_kicks, int batch_size, std::uint64_t seed, int jobs, bool cached_wind_up,
+                int eval_kicks, const std::string& out) {
+  CheckJobs(jobs);
+  if (episodes < 1) throw core::InputError("episodes: expected >= 1, got " + std::to_string(episodes));
+  protocols::Phase2Options o;
+  o.blocks = blocks;
+  o.episodes = episodes;
+  o.learner.epsilon = epsilon;
+  o.learner.gamma = gamma;
+  o.learner.alpha = alpha;
+  o.learner.alpha_by_visits = alpha_by_visits;
+  o.learner.initial_q = initial_q;
+  o.learner.start_mouth_q = start_mouth_q;
+  o.learner.max_kicks_per_episode = max_kicks;
+  o.learner.batch_size = batch_size;
+  o.seed = seed;
+  o.jobs = jobs;
+  o.eval_kicks = eval_kicks;
+  o.command_line = kPythonCommand;
+  py::gil_scoped_release release;
+  sim::KickContext ctx(ContextOptions(skill, goalie, cached_wind_up));
+  protocols::KickMdp mdp(ctx, StandOf(skill, radius, offset));
+  protocols::Phase2Result r = protocols::RunPhase2(mdp, o);
+  if (!out.empty()) protocols::WritePhase2Policy(out, r, mdp, seed, kPythonCommand);
+  py::gil_scoped_acquire acquire;
+  const learning::QLearner& l = r.learner;
+  const learning::QTable& t = l.Table();
+  std::vector<double> visits(t.VisitCounts().begin(), t.VisitCounts().end());
+  py::dict d;
+  d["q_values"] = Matrix(t.Values(), t.NumStates(), t.NumActions());
+  d["q_visits"] = Matrix(visits, t.NumStates(), t.NumActions());
+  d["start_blocks"] = r.start_blocks;
+  d["episodes"] = l.EpisodesCompleted();
+  d["kicks"] = l.Kicks();
+  d["goals"] = l.Goals();
+  d["fails"] = l.Fails();
+  d["capped"] = l.Capped();
+  d["greedy_checks"] = protocols::GreedyChecksJson(r.evaluated).dump();
+  d["config"] = r.config.dump();
+  return d;
+}
+
+// Table III for the policy table at `policy` (its stand, skill and goalie unless goalie is given)
+py::dict Evaluate(const std::string& policy_path, const std::string& goalie,
+                  const std::string& points, int set_kicks, int test_kicks, int max_kicks,
+                  int angle_bound_kicks, std::uint64_t seed, int jobs, bool cached_wind_up,
+                  const std::string& out) {
+  CheckJobs(jobs);
+  py::gil_scoped_release release;
+  const protocols::Policy policy = protocols::ReadPolicy(policy_path);
+  sim::KickContextOptions co =
+      ContextOptions(policy.stand.skill, goalie.empty() ? policy.goalie : goalie, cached_wind_up);
+  sim::KickContext ctx(co);
+  protocols::KickMdp mdp(ctx, policy.stand);
+  protocols::Table3Options o;
+  o.points = protocols::SelectTable3Points(points, mdp.Grid());
+  o.set_kicks = set_kicks;
+  o.test_kicks = test_kicks;
+  o.max_kicks = max_kicks;
+  o.angle_bound_kicks = angle_bound_kicks;
+  o.seed = seed;
+  o.jobs = jobs;
+  const protocols::Table3Report report = protocols::RunTable3(mdp, policy.table, o);
+  const nlohmann::json payload = protocols::Table3Payload(report);
+  const std::string md = protocols::Table3Markdown(report, kPythonCommand);
+  if (!out.empty()) {
+    nlohmann::json config = protocols::ContextConfig(co);
+    config["policy"] = policy_path;
+    config["policy_fingerprint"] = policy.header.physics_fingerprint;
+    config["set_kicks"] = o.set_kicks;
+    config["test_kicks"] = o.test_kicks;
+    config["max_kicks"] = o.max_kicks;
+    config["angle_bound_kicks"] = o.angle_bound_kicks;
+    config["bound_stride"] = o.bound_stride;
+    learning::WriteTable(out, protocols::MakeHeader(learning::TableKind::kReport, o.seed, config,
+                                                    ctx, kPythonCommand), payload);
+  }
+  py::gil_scoped_acquire acquire;
+  py::dict d;
+  d["payload"] = payload.dump();
+  d["markdown"] = md;
+  return d;
+}
+
+// The phase-2 MDP (protocols::KickMdp) over its own KickContext: a kick from (ball_x, ball_y) at
+// `angle` → the transition (goal, fail, or on from the next block), the reward (Eq. 4) and the
+// kick's range and offset.
 class KickMdp {
  public:
   KickMdp(const std::string& skill, double radius, double offset, const std::string& goalie,
-          bool cached_wind_up)
-      : ctx_opts_(ContextOptions(skill, goalie, cached_wind_up)) {
-    sim::CheckRadius("radius", radius);
-    sim::CheckOffset("offset", offset);
-    stand_.radius_m = radius;
-    stand_.offset_m = offset;
-    stand_.skill = skill;
+          bool cached_wind_up) {
+    const sim::KickContextOptions opts = ContextOptions(skill, goalie, cached_wind_up);
+    const protocols::Stand stand = StandOf(skill, radius, offset);
     py::gil_scoped_release release;
-    ctx_ = std::make_unique<sim::KickContext>(ctx_opts_);
+    ctx_ = std::make_unique<sim::KickContext>(opts);
+    mdp_ = std::make_unique<protocols::KickMdp>(*ctx_, stand);
   }
 
   // kicks: (ball_x, ball_y, angle, seed) each; results in order, identical for any jobs
   py::list Step(const std::vector<std::tuple<double, double, double, std::uint64_t>>& kicks, int jobs) {
     CheckJobs(jobs);
-    std::vector<sim::KickScenario> scenarios;
+    std::vector<protocols::MdpKick> mdp_kicks;
     for (const auto& [x, y, angle, seed] : kicks) {
       sim::CheckBallOnField("ball", x, y);
       if (!std::isfinite(angle) || angle < -std::numbers::pi / 2 || angle > std::numbers::pi / 2)
-        throw robot_models::InputError("action: expected an angle in [-pi/2, pi/2], got " +
-                                       std::to_string(angle));
-      scenarios.push_back(tools::ScenarioFor(stand_, x, y, angle, seed));
+        throw core::InputError("action: expected an angle in [-pi/2, pi/2], got " +
+                               std::to_string(angle));
+      mdp_kicks.push_back({x, y, angle, seed});
     }
-    std::vector<sim::KickOutcome> outcomes;
+    std::vector<protocols::MdpStep> steps;
     {
       py::gil_scoped_release release;
-      outcomes = sim::RunKicks(*ctx_, scenarios, jobs);
+      steps = mdp_->Step(mdp_kicks, jobs);
     }
-    py::list steps;
-    for (std::size_t i = 0; i < outcomes.size(); ++i) {
-      const sim::KickOutcome& o = outcomes[i];
-      const learning::KickOutcomeLite lite = tools::ToLite(o);
+    const learning::FieldGrid& grid = mdp_->Grid();
+    py::list out;
+    for (const protocols::MdpStep& s : steps) {
+      const bool goal = s.transition.terminal == learning::KickTerminal::kGoal;
       py::dict d;
-      const bool goal = lite.terminal == learning::KickTerminal::kGoal;
-      d["outcome"] = goal ? "goal" : lite.terminal == learning::KickTerminal::kFail ? "fail" : "continue";
-      d["reward"] = learning::KickReward(goal, lite.ball_y_for_reward);
-      d["block"] = grid_.BlockOf(std::get<0>(kicks[i]), std::get<1>(kicks[i]));
-      d["next_block"] = lite.terminal == learning::KickTerminal::kContinue
-                            ? grid_.StateOf(lite.final_x, lite.final_y)
-                            : goal ? grid_.GoalState() : grid_.FailState();
-      d["ball_final"] = py::make_tuple(o.ball_final.x(), o.ball_final.y());
-      d["kick_range_m"] = o.kick_range_m;
-      d["kick_offset_m"] = o.kick_offset_m;
-      d["terminal"] = sim::KickTerminalName(o.terminal);
-      steps.append(d);
+      // a ball at rest off the grid ends the chain as a failure, as the Q-learner takes it
+      d["outcome"] = goal ? "goal" : s.terminal ? "fail" : "continue";
+      d["reward"] = s.reward;
+      d["block"] = s.block;
+      d["next_block"] = goal ? grid.GoalState() : s.terminal ? grid.FailState() : s.next_block;
+      d["ball_final"] = py::make_tuple(s.outcome.ball_final.x(), s.outcome.ball_final.y());
+      d["kick_range_m"] = s.outcome.kick_range_m;
+      d["kick_offset_m"] = s.outcome.kick_offset_m;
+      d["terminal"] = sim::KickTerminalName(s.outcome.terminal);
+      out.append(d);
     }
-    return steps;
+    return out;
   }
 
   // where the goalie stands for a ball at (x, y) (its positioning point), None without a goalie
@@ -387,24 +532,22 @@ class KickMdp {
   }
 
  private:
-  sim::KickContextOptions ctx_opts_;
-  tools::Stand stand_;
-  learning::FieldGrid grid_;
   std::unique_ptr<sim::KickContext> ctx_;
+  std::unique_ptr<protocols::KickMdp> mdp_;
 };
 
 }  // namespace
 
 PYBIND11_MODULE(_core, m) {
   m.doc() = "kicklab's C++ libraries (use the kicklab package, not this module)";
-  py::register_exception<robot_models::InputError>(m, "InputError", PyExc_ValueError);
+  py::register_exception<core::InputError>(m, "InputError", PyExc_ValueError);
 
   m.attr("NUM_ACTIONS") = learning::kNumActions;
   m.attr("ACTION_STEP") = learning::kActionStep;
   m.def("program_version", &learning::ProgramVersion);
   m.def("angle_of_action", [](int a) {
     if (a < 0 || a >= learning::kNumActions)
-      throw robot_models::InputError("action: expected 0 .. " +
+      throw core::InputError("action: expected 0 .. " +
                                      std::to_string(learning::kNumActions - 1) + ", got " +
                                      std::to_string(a));
     return learning::AngleOfAction(a);
@@ -427,11 +570,23 @@ PYBIND11_MODULE(_core, m) {
   m.def("block_bounds", [](int block) {
     const learning::FieldGrid grid;
     if (!grid.IsBlock(block))
-      throw robot_models::InputError("block: expected 0 .. " + std::to_string(grid.NumBlocks() - 1) +
+      throw core::InputError("block: expected 0 .. " + std::to_string(grid.NumBlocks() - 1) +
                                      ", got " + std::to_string(block));
     const auto b = grid.Bounds(block);
     return py::make_tuple(b.lower.x(), b.lower.y(), b.upper.x(), b.upper.y());
   });
+  m.def("phase1", &Phase1, py::arg("skill"), py::arg("iterations"), py::arg("kicks"),
+        py::arg("final_kicks"), py::arg("seed"), py::arg("jobs"), py::arg("out"));
+  m.def("phase2", &Phase2, py::arg("skill"), py::arg("radius"), py::arg("offset"),
+        py::arg("goalie"), py::arg("blocks"), py::arg("episodes"), py::arg("epsilon"),
+        py::arg("gamma"), py::arg("alpha"), py::arg("alpha_by_visits"), py::arg("initial_q"),
+        py::arg("start_mouth_q"), py::arg("max_kicks"), py::arg("batch_size"), py::arg("seed"),
+        py::arg("jobs"), py::arg("cached_wind_up"), py::arg("eval_kicks"), py::arg("out"));
+  m.def("evaluate", &Evaluate, py::arg("policy"), py::arg("goalie"), py::arg("points"),
+        py::arg("set_kicks"), py::arg("test_kicks"), py::arg("max_kicks"),
+        py::arg("angle_bound_kicks"), py::arg("seed"), py::arg("jobs"), py::arg("cached_wind_up"),
+        py::arg("out"));
+  m.def("data_path", &core::DataPath, py::arg("relative"));
   m.def("read_table", &ReadTableFile, py::arg("path"), py::arg("kind") = py::none());
   m.def("write_table", &WriteTableFile, py::arg("path"), py::arg("kind"), py::arg("payload"),
         py::arg("seed"), py::arg("config"), py::arg("command_line"),

@@ -1,0 +1,71 @@
+"""Phase 1, phase-2 training and Table III from Python: the library's results as objects, the
+same tables the CLI writes for the same settings."""
+from __future__ import annotations
+
+import subprocess
+
+import numpy as np
+import pytest
+
+import kicklab
+
+
+def run(cli, *args):
+    subprocess.run([str(cli), *map(str, args)], check=True, capture_output=True)
+
+
+def test_phase1_as_the_cli(tmp_path, cli):
+    r = kicklab.phase1(iterations=2, kicks=2, final_kicks=2, seed=3, jobs=2,
+                       out=tmp_path / "py.json")
+    assert r.evaluations == 3 and r.trace.shape == (3, len(r.TRACE_COLUMNS))
+    assert (r.radius, r.offset) == tuple(r.trace[-1, 9:11])
+    assert r.at_optimum["trials"] == 2
+    run(cli, "phase1", "--iterations", 2, "--kicks", 2, "--final-kicks", 2, "--seed", 3,
+        "--jobs", 1, "--quiet", "--out", tmp_path / "cli.json")
+    py, ref = kicklab.read_table(tmp_path / "py.json"), kicklab.read_table(tmp_path / "cli.json")
+    assert py.payload.pop("trace_csv") == "py_trace.csv"
+    assert ref.payload.pop("trace_csv") == "cli_trace.csv"
+    assert py.payload == ref.payload and py.physics_fingerprint == ref.physics_fingerprint
+    assert py.payload["radius_m"] == r.radius and py.payload["offset_m"] == r.offset
+
+
+def test_train_as_the_cli(tmp_path, cli, golden):
+    stand = golden / "kick_stand.json"
+    r = kicklab.train(stand=stand, blocks="12,0", episodes=16, seed=2, jobs=2,
+                      out=tmp_path / "py.json")
+    assert r.episodes == 16 and 0 <= r.goals <= 16 and r.q_values.shape == (1802, 361)
+    assert r.start_blocks == [kicklab._core.block_of(12.0, 0.0)]
+    assert len(r.greedy_checks) == 1 and r.config["episodes"] == 16
+    assert -np.pi / 2 <= r.greedy_angle(12.1, 0.1) <= np.pi / 2
+    run(cli, "phase2", "--stand", stand, "--blocks", "12,0", "--episodes", 16, "--seed", 2,
+        "--jobs", 1, "--quiet", "--out", tmp_path / "cli.json")
+    ref = kicklab.read_table(tmp_path / "cli.json")
+    np.testing.assert_array_equal(r.q_values, ref.q_values)
+    assert r.greedy_checks == ref.payload["evaluated"]
+    np.testing.assert_array_equal(kicklab.read_table(tmp_path / "py.json").q_values, ref.q_values)
+
+
+def test_evaluate_table3_point(golden, tmp_path):
+    r = kicklab.evaluate(golden / "policy.json", points="12,0", set_kicks=1, test_kicks=4,
+                         max_kicks=3, seed=1, jobs=0, out=tmp_path / "report.json")
+    assert r.goalie in kicklab.GOALIES and len(r.points) == 1
+    p = r.points[0]
+    assert (p["x"], p["y"]) == (12.0, 0.0) and p["kicks"] == 4
+    assert 0 <= p["learned_success_rate"] <= 100 and 0 <= p["handcoded_success_rate"] <= 100
+    assert 0 <= p["successful_parameter_sets"] <= 361
+    assert "| 12.0 | 0.0 |" in r.markdown
+    assert kicklab.read_table(tmp_path / "report.json", "report").payload == r.payload
+
+
+@pytest.mark.parametrize("call, field", [
+    (lambda: kicklab.phase1(iterations=0), "iterations"),
+    (lambda: kicklab.phase1(skill=""), "skill"),
+    (lambda: kicklab.train(alpha=2.0), "alpha"),
+    (lambda: kicklab.train(blocks="99,0", episodes=1), "blocks"),
+    (lambda: kicklab.train(goalie="x"), "goalie"),
+    (lambda: kicklab.train(epsilon=float("inf")), "epsilon"),
+    (lambda: kicklab.evaluate("missing_policy.json"), "missing_policy.json"),
+])
+def test_bad_input(call, field):
+    with pytest.raises(ValueError, match=field):
+        call()
