@@ -28,7 +28,7 @@ from . import _core
 
 __all__ = [
     "NUM_ACTIONS", "KickResult", "Table", "kick", "render_kick", "read_table", "write_table",
-    "angle_of_action", "data_dir", "phase1", "Phase1Result", "train", "TrainResult", "evaluate",
+    "angle_of_action", "data_dir", "load_robot", "Robot", "phase1", "Phase1Result", "train", "TrainResult", "evaluate",
     "Table3Result", "__version__",
 ]
 
@@ -87,6 +87,27 @@ def _skill(value: Any) -> str:
 
 
 _SEED_MAX = 2**64 - 1
+
+
+# --- the robot -----------------------------------------------------------------------------------
+
+@dataclass(frozen=True)
+class Robot:
+    """A robot model as kicklab loads it from URDF: its bodies (name, mass_kg, collisions,
+    parent_joint) and hinge joints (name, parent_body, child_body, axis, limits, max speed and
+    torque), the root body first."""
+
+    name: str
+    source_path: str
+    total_mass_kg: float
+    bodies: list[dict[str, Any]]
+    joints: list[dict[str, Any]]
+
+
+def load_robot(path: Optional[str | os.PathLike[str]] = None) -> Robot:
+    """Loads and checks a URDF robot (default: the package's Nao type 4); ValueError naming the
+    file and element for a bad one."""
+    return Robot(**_core.load_robot("" if path is None else os.fspath(path)))
 
 
 # --- kicks --------------------------------------------------------------------------------------

@@ -29,6 +29,7 @@
 #include "learning/protocols/table_header.h"
 #include "learning/table_file.h"
 #include "render/renderer.h"
+#include "robot_models/robot_model.h"
 #include "core/data_path.h"
 #include "core/error.h"
 #include "sim/input_bounds.h"
@@ -536,6 +537,43 @@ class KickMdp {
   std::unique_ptr<protocols::KickMdp> mdp_;
 };
 
+// a robot model (URDF) as plain data: its bodies and hinge joints
+py::dict LoadRobot(const std::string& path) {
+  robot_models::RobotModel m;
+  {
+    py::gil_scoped_release release;
+    m = robot_models::LoadRobotModel(path.empty() ? robot_models::DefaultRobotPath() : path);
+  }
+  py::list bodies, joints;
+  for (const auto& b : m.bodies) {
+    py::dict d;
+    d["name"] = b.name;
+    d["mass_kg"] = b.mass_kg;
+    d["collisions"] = b.collisions.size();
+    d["parent_joint"] = b.parent_joint;
+    bodies.append(d);
+  }
+  for (const auto& j : m.joints) {
+    py::dict d;
+    d["name"] = j.name;
+    d["parent_body"] = j.parent_body;
+    d["child_body"] = j.child_body;
+    d["axis"] = py::make_tuple(j.axis_M.x(), j.axis_M.y(), j.axis_M.z());
+    d["lower_rad"] = j.lower_rad;
+    d["upper_rad"] = j.upper_rad;
+    d["max_speed_rad_s"] = j.max_speed_rad_s;
+    d["max_torque_nm"] = j.max_torque_nm;
+    joints.append(d);
+  }
+  py::dict d;
+  d["name"] = m.name;
+  d["source_path"] = m.source_path;
+  d["total_mass_kg"] = m.TotalMassKg();
+  d["bodies"] = bodies;
+  d["joints"] = joints;
+  return d;
+}
+
 }  // namespace
 
 PYBIND11_MODULE(_core, m) {
@@ -587,6 +625,7 @@ PYBIND11_MODULE(_core, m) {
         py::arg("angle_bound_kicks"), py::arg("seed"), py::arg("jobs"), py::arg("cached_wind_up"),
         py::arg("out"));
   m.def("data_path", &core::DataPath, py::arg("relative"));
+  m.def("load_robot", &LoadRobot, py::arg("path"));
   m.def("read_table", &ReadTableFile, py::arg("path"), py::arg("kind") = py::none());
   m.def("write_table", &WriteTableFile, py::arg("path"), py::arg("kind"), py::arg("payload"),
         py::arg("seed"), py::arg("config"), py::arg("command_line"),

@@ -16,3 +16,14 @@ def test_installed_package_carries_its_data():
                 "robot_models/meshes/unit_box.obj"):
         assert (data / rel).is_file(), rel
     assert kicklab.__version__ and kicklab.NUM_ACTIONS == 361
+
+
+def test_load_robot(tmp_path):
+    robot = kicklab.load_robot()
+    assert robot.name == "nao_type4" and len(robot.bodies) == len(robot.joints) + 1 >= 23
+    assert 4 < robot.total_mass_kg < 6
+    assert str(kicklab.data_dir()) in robot.source_path
+    (tmp_path / "bad.urdf").write_text("<robot")
+    import pytest
+    with pytest.raises(ValueError, match="bad.urdf"):
+        kicklab.load_robot(tmp_path / "bad.urdf")
