@@ -6,8 +6,9 @@ Prints KickEnv steps/s (one env, one kick per step, in this process); KickVector
 --envs envs at jobs 1 and 2 (wall clock: the kicks run in worker processes), and its kicks/s
 (a sub-env that ended resets on the next step without a kick); the C++ kick rate
 for the same kicks (the ones the single env made, replayed in one call of the C++ MDP); and the
-Python layer's share of a KickEnv step, 1 - (C++ time / step time), in CPU time of this process
-(robust on a shared machine; the single env and the replay run entirely in it) and in wall time.
+Python layer's share of a KickEnv step: the CPU time of the steps outside the C++ step calls
+(measured in the same run, so a shared machine's load falls on both alike), and, as a cross-check,
+1 - (the replay's CPU time / the steps' CPU time).
 """
 from __future__ import annotations
 
@@ -25,8 +26,22 @@ def clocks() -> tuple[float, float]:
     return time.perf_counter(), time.process_time()
 
 
+class TimedMdp:
+    """The C++ MDP with the CPU time spent inside its step calls added up."""
+
+    def __init__(self, mdp):
+        self.mdp, self.cpu = mdp, 0.0
+
+    def step(self, kicks, jobs):
+        c0 = time.process_time()
+        out = self.mdp.step(kicks, jobs)
+        self.cpu += time.process_time() - c0
+        return out
+
+
 def single(steps: int, seed: int) -> tuple[tuple[float, float], list[tuple[float, float, float, int]]]:
     env = kg.KickEnv(**SCENARIO)
+    env._mdp = TimedMdp(env._mdp)
     rng = np.random.default_rng(seed)
     kicks = []
     env.reset(seed=seed)
@@ -37,6 +52,7 @@ def single(steps: int, seed: int) -> tuple[tuple[float, float], list[tuple[float
         if term or trunc:
             env.reset()
     w1, c1 = clocks()
+    single.inside_cpu = env._mdp.cpu
     return (w1 - w0, c1 - c0), kicks
 
 
@@ -76,8 +92,8 @@ def main() -> None:
               f"{kicked / t:.2f} kicks/s ({n} steps)")
     print(f"C++ kick rate:           {len(kicks) / w_cpp:8.2f} kicks/s (the same {len(kicks)} kicks; "
           f"{len(kicks) / c_cpp:.2f} per CPU second)")
-    print(f"Python layer:            {100 * (1 - c_cpp / c_env):8.2f} % of a KickEnv step's CPU time "
-          f"({100 * (1 - w_cpp / w_env):.2f} % of its wall time)")
+    print(f"Python layer:            {100 * (1 - single.inside_cpu / c_env):8.2f} % of KickEnv's CPU "
+          f"time outside the C++ step calls (the replay: {100 * (1 - c_cpp / c_env):.2f} %)")
 
 
 if __name__ == "__main__":
