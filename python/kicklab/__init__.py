@@ -278,11 +278,12 @@ class TrainResult:
     config: dict[str, Any]
 
     def greedy_angle(self, x: float, y: float) -> float:
-        """The learned kick angle (rad) for a ball at (x, y)."""
+        """The learned greedy kick angle (rad) for a ball at (x, y), ties broken as the C++
+        learner breaks them (the action nearest angle 0)."""
         b = _core.block_of(_number("x", x), _number("y", y))
         if b < 0:
             raise ValueError(f"x, y: ({x}, {y}) is off the field")
-        return angle_of_action(int(np.argmax(self.q_values[b])))
+        return angle_of_action(_core.greedy_action(self.q_values[b]))
 
 
 def train(stand: Optional[str | os.PathLike[str]] = None, skill: str = "ut",

@@ -17,6 +17,7 @@
 
 #include "learning/field_grid.h"
 #include "learning/kick_actions.h"
+#include "learning/q_table.h"
 #include "learning/reward.h"
 #include "learning/rng.h"
 #include "learning/protocols/greedy_check.h"
@@ -626,6 +627,15 @@ PYBIND11_MODULE(_core, m) {
         py::arg("out"));
   m.def("data_path", &core::DataPath, py::arg("relative"));
   m.def("load_robot", &LoadRobot, py::arg("path"));
+  // QTable::GreedyAction over one state's Q values (ties: the action nearest angle 0, then lower)
+  m.def("greedy_action", [](const std::vector<double>& q) {
+    if (q.size() != static_cast<std::size_t>(learning::kNumActions))
+      throw core::InputError("q_values: expected " + std::to_string(learning::kNumActions) +
+                             " values of one state, got " + std::to_string(q.size()));
+    return learning::QTable::FromData(1, learning::kNumActions, q,
+                                      std::vector<std::uint32_t>(q.size(), 0))
+        .GreedyAction(0);
+  }, py::arg("q"));
   m.def("read_table", &ReadTableFile, py::arg("path"), py::arg("kind") = py::none());
   m.def("write_table", &WriteTableFile, py::arg("path"), py::arg("kind"), py::arg("payload"),
         py::arg("seed"), py::arg("config"), py::arg("command_line"),

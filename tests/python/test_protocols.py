@@ -37,6 +37,7 @@ def test_train_as_the_cli(tmp_path, cli, golden):
     assert r.start_blocks == [kicklab._core.block_of(12.0, 0.0)]
     assert len(r.greedy_checks) == 1 and r.config["episodes"] == 16
     assert -np.pi / 2 <= r.greedy_angle(12.1, 0.1) <= np.pi / 2
+    assert r.greedy_angle(-10.0, 5.0) == 0.0  # an unvisited block: all ties, the straight kick
     run(cli, "phase2", "--stand", stand, "--blocks", "12,0", "--episodes", 16, "--seed", 2,
         "--jobs", 1, "--quiet", "--out", tmp_path / "cli.json")
     ref = kicklab.read_table(tmp_path / "cli.json")
