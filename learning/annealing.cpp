@@ -2,16 +2,19 @@
 
 #include <charconv>
 #include <cmath>
+#include <fstream>
+#include <limits>
+#include <sstream>
 #include <stdexcept>
 
-#include "robot_models/input_error.h"
+#include "core/error.h"
 
 namespace learning {
 
 namespace {
 
 void Require(bool ok, const std::string& field, const std::string& expected) {
-  if (!ok) throw robot_models::InputError("anneal config: field '" + field + "': expected " + expected);
+  if (!ok) throw core::InputError("anneal config: field '" + field + "': expected " + expected);
 }
 
 bool Finite(const Eigen::Vector2d& v) { return std::isfinite(v[0]) && std::isfinite(v[1]); }
@@ -28,6 +31,16 @@ std::string Num(double v) {
   char buf[64];
   const auto r = std::to_chars(buf, buf + sizeof(buf), v);
   return std::string(buf, r.ptr);
+}
+
+// the whole field must be a number (from_chars accepts nan and inf, as the trace writer emits)
+double ParseField(const std::string& text, const std::string& where, const std::string& column) {
+  double v = 0;
+  const char* end = text.data() + text.size();
+  const auto r = std::from_chars(text.data(), end, v);
+  if (text.empty() || r.ec != std::errc() || r.ptr != end)
+    throw core::InputError(where + ": column " + column + ": '" + text + "' (expected a number)");
+  return v;
 }
 
 }  // namespace
@@ -78,7 +91,7 @@ double ReflectIntoRange(double x, double lo, double hi) {
 }
 
 AnnealResult Anneal(const AnnealConfig& config,
-                    const std::function<double(const Eigen::Vector2d&, int)>& fitness, Rng& rng,
+                    const std::function<double(const Eigen::Vector2d&, int)>& fitness, core::Rng& rng,
                     const std::function<void(const AnnealTraceRow&)>& on_iteration) {
   ValidateAnnealConfig(config);
   if (!fitness) throw std::invalid_argument("Anneal: fitness function is empty");
@@ -162,6 +175,61 @@ std::string AnnealTraceCsv(const std::vector<AnnealTraceRow>& trace) {
   std::string s = AnnealTraceCsvHeader() + "\n";
   for (const auto& r : trace) s += AnnealTraceCsvRow(r) + "\n";
   return s;
+}
+
+std::vector<AnnealTraceRow> ReadAnnealTraceCsv(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw core::InputError(path + ": cannot open the phase-1 trace (expected a readable CSV file)");
+  std::stringstream buf;
+  buf << in.rdbuf();
+  const std::string text = buf.str();
+  std::vector<std::string> lines;
+  std::stringstream ss(text);
+  for (std::string line; std::getline(ss, line);) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    lines.push_back(line);
+  }
+  const std::string header = AnnealTraceCsvHeader();
+  if (lines.empty() || lines[0] != header)
+    throw core::InputError(path + ":1: unknown header '" + (lines.empty() ? "" : lines[0]) + "' (expected '" +
+                     header + "')");
+  std::vector<std::string> columns;
+  {
+    std::stringstream hs(header);
+    for (std::string c; std::getline(hs, c, ',');) columns.push_back(c);
+  }
+  std::vector<AnnealTraceRow> rows;
+  for (size_t i = 1; i < lines.size(); ++i) {
+    const std::string where = path + ":" + std::to_string(i + 1);
+    std::vector<std::string> f;
+    std::stringstream ls(lines[i]);
+    for (std::string c; std::getline(ls, c, ',');) f.push_back(c);
+    if (!lines[i].empty() && lines[i].back() == ',') f.push_back("");
+    if (f.size() != columns.size())
+      throw core::InputError(where + ": " + std::to_string(f.size()) + " fields (expected " +
+                       std::to_string(columns.size()) + ": " + header + ")");
+    std::vector<double> v(f.size());
+    for (size_t k = 0; k < f.size(); ++k) v[k] = ParseField(f[k], where, columns[k]);
+    if (!(v[0] >= 0 && v[0] == std::floor(v[0]) && v[0] <= std::numeric_limits<int>::max()))
+      throw core::InputError(where + ": column iteration: '" + f[0] + "' (expected a whole number >= 0)");
+    if (f[5] != "0" && f[5] != "1")
+      throw core::InputError(where + ": column accepted: '" + f[5] + "' (expected 0 or 1)");
+    for (size_t k : {2, 3, 9, 10})
+      if (!std::isfinite(v[k])) throw core::InputError(where + ": column " + columns[k] + ": expected a finite number");
+    AnnealTraceRow r;
+    r.iteration = static_cast<int>(v[0]);
+    r.temperature = v[1];
+    r.candidate = {v[2], v[3]};
+    r.candidate_fitness = v[4];
+    r.accepted = f[5] == "1";
+    r.current = {v[6], v[7]};
+    r.current_fitness = v[8];
+    r.best = {v[9], v[10]};
+    r.best_fitness = v[11];
+    rows.push_back(r);
+  }
+  if (rows.empty()) throw core::InputError(path + ": no rows after the header (expected one per evaluation)");
+  return rows;
 }
 
 }  // namespace learning

@@ -8,7 +8,7 @@
 
 #include <Eigen/Core>
 
-#include "learning/rng.h"
+#include "core/rng.h"
 
 namespace learning {
 
@@ -30,7 +30,7 @@ struct AnnealConfig {
   std::optional<Eigen::Vector2d> start;
 };
 
-// throws robot_models::InputError naming the field and what was expected
+// throws core::InputError naming the field and what was expected
 void ValidateAnnealConfig(const AnnealConfig& config);
 
 struct AnnealTraceRow {
@@ -59,7 +59,7 @@ struct AnnealResult {
 // exp((f_new - f_cur) / T). on_iteration (if set) sees every row as it is made.
 AnnealResult Anneal(const AnnealConfig& config,
                     const std::function<double(const Eigen::Vector2d&, int iteration)>& fitness,
-                    Rng& rng, const std::function<void(const AnnealTraceRow&)>& on_iteration = {});
+                    core::Rng& rng, const std::function<void(const AnnealTraceRow&)>& on_iteration = {});
 
 // temperature and step fraction used for move k (1..iterations)
 double AnnealTemperature(const AnnealConfig& config, int iteration);
@@ -75,5 +75,9 @@ double ReflectIntoRange(double x, double lo, double hi);
 std::string AnnealTraceCsv(const std::vector<AnnealTraceRow>& trace);
 std::string AnnealTraceCsvHeader();
 std::string AnnealTraceCsvRow(const AnnealTraceRow& row);
+// reads what AnnealTraceCsv wrote, strictly: the header, every column of every row a number (nan
+// and inf as the writer emits them, but finite positions), at least one row. InputError
+// "path:line: column NAME: ..." naming what was expected
+std::vector<AnnealTraceRow> ReadAnnealTraceCsv(const std::string& path);
 
 }  // namespace learning

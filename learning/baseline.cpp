@@ -4,13 +4,13 @@
 #include <cmath>
 
 #include "learning/kick_actions.h"
-#include "robot_models/input_error.h"
+#include "core/error.h"
 
 namespace learning {
 
 BaselineKick HandCodedKick(double ball_x, double ball_y, double goalie_y,
                            const BaselineConfig& config) {
-  using robot_models::InputError;
+  using core::InputError;
   if (!std::isfinite(config.goal_x)) throw InputError("baseline: field 'goal_x': expected a finite number (m)");
   if (!(std::isfinite(config.post_y) && config.post_y > 0.0)) {
     throw InputError("baseline: field 'post_y': expected a finite number > 0 (m)");

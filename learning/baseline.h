@@ -18,7 +18,7 @@ struct BaselineKick {
   int action = 0;         // nearest kick action (kick_actions.h)
 };
 
-// throws robot_models::InputError for non-finite input, post_y <= 0, goalie_half_width < 0, or a
+// throws core::InputError for non-finite input, post_y <= 0, goalie_half_width < 0, or a
 // ball not in front of the goal line (ball_x >= goal_x)
 BaselineKick HandCodedKick(double ball_x, double ball_y, double goalie_y,
                            const BaselineConfig& config = {});

@@ -4,7 +4,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "robot_models/input_error.h"
+#include "core/error.h"
 
 namespace learning {
 
@@ -27,11 +27,11 @@ int Locate(double v, int n, double origin, double extent, Edge edge) {
 FieldGrid::FieldGrid(int nx, int ny, double length, double width)
     : nx_(nx), ny_(ny), length_(length), width_(width) {
   if (nx < 1 || ny < 1) {
-    throw robot_models::InputError("field grid: columns/rows: expected integers >= 1, got " +
+    throw core::InputError("field grid: columns/rows: expected integers >= 1, got " +
                                    std::to_string(nx) + " x " + std::to_string(ny));
   }
   if (!(std::isfinite(length) && length > 0.0) || !(std::isfinite(width) && width > 0.0)) {
-    throw robot_models::InputError("field grid: length/width: expected finite numbers > 0 (m)");
+    throw core::InputError("field grid: length/width: expected finite numbers > 0 (m)");
   }
 }
 
@@ -86,7 +86,7 @@ Eigen::Vector2d FieldGrid::Centre(int block) const {
   return 0.5 * (b.lower + b.upper);
 }
 
-Eigen::Vector2d FieldGrid::UniformPointIn(int block, Rng& rng) const {
+Eigen::Vector2d FieldGrid::UniformPointIn(int block, core::Rng& rng) const {
   const BlockBounds b = Bounds(block);
   Eigen::Vector2d p;
   for (int i = 0; i < 2; ++i) {

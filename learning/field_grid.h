@@ -10,7 +10,7 @@
 // States: blocks 0..NumBlocks()-1, then GoalState() = NumBlocks(), FailState() = NumBlocks() + 1.
 #include <Eigen/Core>
 
-#include "learning/rng.h"
+#include "core/rng.h"
 
 namespace learning {
 
@@ -53,7 +53,7 @@ class FieldGrid {
   Eigen::Vector2d Centre(int block) const;
   BlockBounds Bounds(int block) const;
   // uniform point in [lower, upper) of the block, so BlockOf() of it is the block
-  Eigen::Vector2d UniformPointIn(int block, Rng& rng) const;
+  Eigen::Vector2d UniformPointIn(int block, core::Rng& rng) const;
 
  private:
   // lower edge of column c (c = nx gives the far edge exactly)

@@ -7,13 +7,14 @@
 
 #include "learning/baseline.h"
 #include "learning/kick_actions.h"
-#include "robot_models/input_error.h"
+#include "core/seed_streams.h"
+#include "core/error.h"
 
 namespace learning {
 
 namespace {
 
-using robot_models::InputError;
+using core::InputError;
 
 void Require(bool ok, const std::string& what) {
   if (!ok) throw InputError(what);
@@ -37,7 +38,7 @@ void ValidateQLearnerConfig(const QLearnerConfig& c) {
   ValidateRewardSpec(c.reward);
 }
 
-int EpsilonGreedy(const QTable& q, int state, double epsilon, Rng& rng,
+int EpsilonGreedy(const QTable& q, int state, double epsilon, core::Rng& rng,
                   const std::vector<int>& not_greedy) {
   if (!InUnit(epsilon)) throw std::invalid_argument("EpsilonGreedy: epsilon must be in [0, 1]");
   if (rng.Uniform01() < epsilon) {
@@ -93,7 +94,7 @@ QLearner::QLearner(const QLearnerConfig& config, const FieldGrid& grid,
     for (int a = 0; a < kNumActions; ++a) q_.SetValue(s, a, 0.0);
   }
   slots_.assign(config_.batch_size, QLearnerSlot{});
-  slot_rngs_.assign(config_.batch_size, Rng(seed_));
+  slot_rngs_.assign(config_.batch_size, core::Rng(seed_));
 }
 
 KickRequest QLearner::RequestOf(int i) const {
@@ -117,14 +118,14 @@ std::vector<KickRequest> QLearner::ProposeKicks(std::int64_t episode_limit) {
   std::vector<KickRequest> requests;
   for (int i = 0; i < config_.batch_size; ++i) {
     QLearnerSlot& s = slots_[i];
-    Rng& rng = slot_rngs_[i];
+    core::Rng& rng = slot_rngs_[i];
     if (!s.active && next_episode_ < episode_limit) {
       // everything about an episode comes from its own stream, so the slot it lands in and the
       // number of workers do not matter for its start
       s = QLearnerSlot{};
       s.active = true;
       s.episode = next_episode_++;
-      rng = Rng::ForStream(seed_, static_cast<std::uint64_t>(s.episode));
+      rng = core::EpisodeRng(seed_, s.episode);
       s.start_block = start_blocks_[rng.UniformInt(start_blocks_.size())];
       const Eigen::Vector2d p = grid_.UniformPointIn(s.start_block, rng);
       s.state = s.start_block;

@@ -4,7 +4,7 @@
 //   requests = learner.ProposeKicks();            // one kick per active episode slot
 //   outcomes[i] = simulate(requests[i]);          // anywhere, any order, any number of workers
 //   learner.ApplyOutcomes(outcomes);              // Q updates in slot order
-// Everything random is drawn from Rng::ForStream(seed, episode index), so the learned table depends
+// Everything random is drawn from core::Rng::ForStream(seed, episode index), so the learned table depends
 // on (config, grid, start blocks, seed) only, never on how or where the kicks were evaluated.
 #include <cstdint>
 #include <functional>
@@ -14,7 +14,7 @@
 #include "learning/field_grid.h"
 #include "learning/q_table.h"
 #include "learning/reward.h"
-#include "learning/rng.h"
+#include "core/rng.h"
 
 namespace learning {
 
@@ -36,7 +36,7 @@ struct QLearnerConfig {
   RewardSpec reward;               // Eq. 4, lambda = 100, phi = 10
 };
 
-// throws robot_models::InputError naming the field
+// throws core::InputError naming the field
 void ValidateQLearnerConfig(const QLearnerConfig& config);
 
 // one observed step; terminal next states (Goal/Fail) contribute 0 to the target
@@ -51,7 +51,7 @@ struct Transition {
 // with probability epsilon a uniform action over all actions, else QTable::GreedyAction; always
 // draws one Uniform01 (and one UniformInt when exploring)
 // `not_greedy`: actions the greedy branch skips (see QLearner::ProposeKicks)
-int EpsilonGreedy(const QTable& q, int state, double epsilon, Rng& rng,
+int EpsilonGreedy(const QTable& q, int state, double epsilon, core::Rng& rng,
                   const std::vector<int>& not_greedy = {});
 // r (terminal) or r + gamma * max_a' Q(s', a')
 double QTarget(const QTable& q, const Transition& t, double gamma);
@@ -99,7 +99,7 @@ struct QLearnerSlot {
   double ball_x = 0.0;        // m
   double ball_y = 0.0;        // m
   int pending_action = -1;    // proposed, waiting for its outcome; else -1
-  Rng::StateWords rng{};      // the episode's generator
+  core::Rng::StateWords rng{};      // the episode's generator
 };
 
 // everything needed to resume bit-identically (a file format is written elsewhere)
@@ -132,7 +132,7 @@ class QLearner {
   static constexpr std::int64_t kNoLimit = std::numeric_limits<std::int64_t>::max();
   static constexpr int kRecentWindow = 100;
 
-  // start_blocks: non-empty, each a block of grid; throws robot_models::InputError
+  // start_blocks: non-empty, each a block of grid; throws core::InputError
   QLearner(const QLearnerConfig& config, const FieldGrid& grid, std::vector<int> start_blocks,
            std::uint64_t seed);
 
@@ -170,7 +170,7 @@ class QLearner {
   const std::vector<EpisodeRecord>& LastFinished() const { return last_finished_; }
 
   QLearnerState State() const;
-  // throws robot_models::InputError if the state is inconsistent
+  // throws core::InputError if the state is inconsistent
   static QLearner FromState(const QLearnerState& state);
 
  private:
@@ -183,7 +183,7 @@ class QLearner {
   std::uint64_t seed_;
   QTable q_;
   std::vector<QLearnerSlot> slots_;
-  std::vector<Rng> slot_rngs_;
+  std::vector<core::Rng> slot_rngs_;
   std::int64_t next_episode_ = 0;
   std::int64_t episodes_completed_ = 0;
   std::int64_t goals_ = 0;

@@ -6,7 +6,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "robot_models/input_error.h"
+#include "core/error.h"
 
 namespace learning {
 
@@ -14,7 +14,7 @@ namespace {
 
 void CheckSizes(int num_states, int num_actions) {
   if (num_states < 1 || num_actions < 1) {
-    throw robot_models::InputError("q table: states/actions: expected counts >= 1, got " +
+    throw core::InputError("q table: states/actions: expected counts >= 1, got " +
                                    std::to_string(num_states) + " x " +
                                    std::to_string(num_actions));
   }
@@ -26,7 +26,7 @@ QTable::QTable(int num_states, int num_actions, double initial_value)
     : num_states_(num_states), num_actions_(num_actions) {
   CheckSizes(num_states, num_actions);
   if (!std::isfinite(initial_value)) {
-    throw robot_models::InputError("q table: initial value: expected a finite number");
+    throw core::InputError("q table: initial value: expected a finite number");
   }
   const std::size_t n = static_cast<std::size_t>(num_states) * num_actions;
   q_.assign(n, initial_value);
@@ -38,13 +38,13 @@ QTable QTable::FromData(int num_states, int num_actions, std::vector<double> val
   CheckSizes(num_states, num_actions);
   const std::size_t n = static_cast<std::size_t>(num_states) * num_actions;
   if (values.size() != n || visits.size() != n) {
-    throw robot_models::InputError("q table: values/visits: expected " + std::to_string(n) +
+    throw core::InputError("q table: values/visits: expected " + std::to_string(n) +
                                    " entries each, got " + std::to_string(values.size()) + " and " +
                                    std::to_string(visits.size()));
   }
   for (std::size_t i = 0; i < n; ++i) {
     if (!std::isfinite(values[i])) {
-      throw robot_models::InputError("q table: value " + std::to_string(i) +
+      throw core::InputError("q table: value " + std::to_string(i) +
                                      ": expected a finite number");
     }
   }

@@ -9,10 +9,10 @@ namespace learning {
 class QTable {
  public:
   QTable() = default;
-  // num_states, num_actions >= 1, finite initial_value; throws robot_models::InputError
+  // num_states, num_actions >= 1, finite initial_value; throws core::InputError
   QTable(int num_states, int num_actions, double initial_value);
   // rebuild from stored data (checkpoints, table files), row-major by state; sizes must match
-  // num_states * num_actions (throws robot_models::InputError)
+  // num_states * num_actions (throws core::InputError)
   static QTable FromData(int num_states, int num_actions, std::vector<double> values,
                          std::vector<std::uint32_t> visits);
 

@@ -2,16 +2,16 @@
 
 #include <cmath>
 
-#include "robot_models/input_error.h"
+#include "core/error.h"
 
 namespace learning {
 
 void ValidateRewardSpec(const RewardSpec& spec) {
   if (!std::isfinite(spec.lambda)) {
-    throw robot_models::InputError("reward spec: field 'lambda': expected a finite number");
+    throw core::InputError("reward spec: field 'lambda': expected a finite number");
   }
   if (!std::isfinite(spec.phi)) {
-    throw robot_models::InputError("reward spec: field 'phi': expected a finite number");
+    throw core::InputError("reward spec: field 'phi': expected a finite number");
   }
 }
 

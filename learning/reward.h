@@ -8,7 +8,7 @@ struct RewardSpec {
   double phi = 10.0;      // reward per metre of |ballY|, finite (1/m)
 };
 
-// throws robot_models::InputError for a non-finite field
+// throws core::InputError for a non-finite field
 void ValidateRewardSpec(const RewardSpec& spec);
 
 double GoalReward(double ball_y, const RewardSpec& spec = {});

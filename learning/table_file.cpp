@@ -8,15 +8,15 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "learning/atomic_file.h"
-#include "learning/fingerprint.h"
-#include "robot_models/input_error.h"
+#include "core/atomic_file.h"
+#include "core/fingerprint.h"
+#include "core/error.h"
 
 namespace learning {
 namespace {
 
 using nlohmann::json;
-using robot_models::InputError;
+using core::InputError;
 
 constexpr TableKind kAllKinds[] = {TableKind::kPhase1, TableKind::kPolicy, TableKind::kReport,
                                    TableKind::kCheckpoint};
@@ -133,7 +133,7 @@ std::string EncodeSidecar(const QTable& table) {
     PutU64(out, std::bit_cast<std::uint64_t>(values[i]));
   }
   for (std::uint32_t visits : table.VisitCounts()) PutU32(out, visits);
-  PutU64(out, Fnv1a64(out));
+  PutU64(out, core::Fnv1a64(out));
   return out;
 }
 
@@ -156,7 +156,7 @@ bool IsSidecarName(const std::string& name) {
 // the sidecar the JSON at json_path names now, if any; best effort, for clean-up only
 std::string CurrentSidecarName(const std::string& json_path) {
   try {
-    json doc = ParseStrict(json_path, ReadFile(json_path));
+    json doc = ParseStrict(json_path, core::ReadFile(json_path));
     std::string name = doc.at("payload").at("q_table").at("file").get<std::string>();
     return IsSidecarName(name) ? name : "";
   } catch (const std::exception&) {
@@ -175,14 +175,14 @@ void WriteWithSidecar(const std::string& json_path, const TableHeader& header, j
   if (table != nullptr) {
     // a writer killed mid-write left a temp file under a checksum name that may never come again
     const std::string stem = JsonStem(json_path) + ".";
-    RemoveStaleTempFiles(std::filesystem::path(json_path).parent_path().string(), [&](const std::string& target) {
+    core::RemoveStaleTempFiles(std::filesystem::path(json_path).parent_path().string(), [&](const std::string& target) {
       return target.starts_with(stem) && target.ends_with(".qtab");
     });
     std::string bytes = EncodeSidecar(*table);
-    const std::string checksum = HexU64(GetU64(bytes, bytes.size() - kSidecarTrailerBytes));
+    const std::string checksum = core::HexU64(GetU64(bytes, bytes.size() - kSidecarTrailerBytes));
     // named by its checksum, so writing it never touches the sidecar the current JSON names
     new_sidecar = JsonStem(json_path) + "." + checksum + ".qtab";
-    WriteFileAtomically(Beside(json_path, new_sidecar), bytes);
+    core::WriteFileAtomically(Beside(json_path, new_sidecar), bytes);
     payload["q_table"] = {{"file", new_sidecar},
                           {"bytes", bytes.size()},
                           {"checksum", checksum},
@@ -190,7 +190,7 @@ void WriteWithSidecar(const std::string& json_path, const TableHeader& header, j
                           {"num_actions", table->NumActions()}};
   }
   WriteTable(json_path, header, payload);
-  if (FileWritesEnabled() && !old_sidecar.empty() && old_sidecar != new_sidecar) {
+  if (core::FileWritesEnabled() && !old_sidecar.empty() && old_sidecar != new_sidecar) {
     ::unlink(Beside(json_path, old_sidecar).c_str());  // an orphan left by a crash here is harmless
   }
 }
@@ -221,7 +221,7 @@ QTable ReadSidecar(const std::string& json_path, StrictObject& payload, int expe
   const std::string path = Beside(json_path, name);
   std::string data;
   try {
-    data = ReadFile(path);
+    data = core::ReadFile(path);
   } catch (const InputError& e) {
     throw InputError(json_path + ": field " + record.FieldPath("file") + ": sidecar missing or unreadable: " + e.what());
   }
@@ -238,8 +238,8 @@ QTable ReadSidecar(const std::string& json_path, StrictObject& payload, int expe
                      std::to_string(states) + " x " + std::to_string(actions));
   }
   const std::size_t body = data.size() - kSidecarTrailerBytes;
-  const std::string computed = HexU64(Fnv1a64(std::string_view(data).substr(0, body)));
-  const std::string trailer = HexU64(GetU64(data, body));
+  const std::string computed = core::HexU64(core::Fnv1a64(std::string_view(data).substr(0, body)));
+  const std::string trailer = core::HexU64(GetU64(data, body));
   if (computed != trailer) {
     throw InputError(path + ": sidecar checksum mismatch: contents hash to " + computed + ", trailer says " +
                      trailer + " (corrupt file)");
@@ -295,7 +295,7 @@ void WriteTable(const std::string& path, const TableHeader& header, const json& 
               {"created_by", {{"command_line", header.command_line}, {"seed", header.seed}, {"config", header.config}}},
               {"physics_fingerprint", header.physics_fingerprint},
               {"payload", payload}};
-  WriteFileAtomically(path, Dump(doc));
+  core::WriteFileAtomically(path, Dump(doc));
 }
 
 namespace {
@@ -320,13 +320,13 @@ TableKind CheckFormatAndKind(StrictObject& root) {
 }  // namespace
 
 TableKind PeekTableKind(const std::string& path) {
-  const json doc = ParseStrict(path, ReadFile(path));
+  const json doc = ParseStrict(path, core::ReadFile(path));
   StrictObject root(doc, path, "");
   return CheckFormatAndKind(root);
 }
 
 Table ReadTable(const std::string& path, TableKind expected_kind) {
-  const json doc = ParseStrict(path, ReadFile(path));
+  const json doc = ParseStrict(path, core::ReadFile(path));
   StrictObject root(doc, path, "");
   // format and version first: a newer file may legitimately have fields this program does not know
   Table table;

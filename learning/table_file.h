@@ -35,7 +35,7 @@ struct TableHeader {
   std::string command_line;     // how the producing tool was run
   std::uint64_t seed = 0;       // the seed of every random draw that made the table
   nlohmann::json config = nlohmann::json::object();  // the full config used (a JSON object)
-  std::string physics_fingerprint;  // 16 lower-case hex digits (FingerprintBuilder::Hex)
+  std::string physics_fingerprint;  // 16 lower-case hex digits (core::FingerprintBuilder::Hex)
 };
 
 struct Table {
@@ -60,7 +60,7 @@ struct Checkpoint {
 // Non-finite numbers in payload or config throw std::invalid_argument (JSON cannot hold them).
 void WriteTable(const std::string& path, const TableHeader& header, const nlohmann::json& payload);
 
-// Reads and checks the header strictly; throws robot_models::InputError naming the file and the field
+// Reads and checks the header strictly; throws core::InputError naming the file and the field
 // for: missing file, malformed or truncated JSON (with the parse position), duplicate keys, wrong
 // "format", unsupported format_version, wrong kind, missing, unknown or mistyped header fields.
 // The physics fingerprint is returned, not compared (regress loads tables made with other physics).

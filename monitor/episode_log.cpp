@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "robot_models/input_error.h"
+#include "core/error.h"
 
 namespace monitor {
 
@@ -13,7 +13,7 @@ EpisodeLog::EpisodeLog(const robot_models::RobotModel& model, const sim::FieldSp
       ball_(ball),
       writer_(BuildServerScene(model, field, ball, options_.robots),
               LogHeader{field, ball, options_.team_left, options_.team_right}) {
-  if (options_.stride < 1) throw robot_models::InputError("monitor log: stride must be >= 1");
+  if (options_.stride < 1) throw core::InputError("monitor log: stride must be >= 1");
 }
 
 void EpisodeLog::AddEpisode(const std::vector<Frame>& frames) {
@@ -55,11 +55,11 @@ void EpisodeLog::AddKick(const sim::KickOutcome& o) {
   const std::size_t n = o.ball_path.size();
   const std::size_t robots = options_.robots.size();
   if (n == 0 || o.ball_orientation.size() != n || o.striker_poses.size() != n)
-    throw robot_models::InputError("monitor log: the kick was not recorded (expected "
+    throw core::InputError("monitor log: the kick was not recorded (expected "
                                    "KickScenario::record = true)");
   if (robots < 1 || robots > 2 || (robots == 2) != !o.goalie_poses.empty() ||
       (robots == 2 && o.goalie_poses.size() != n))
-    throw robot_models::InputError("monitor log: the kick's robots (" +
+    throw core::InputError("monitor log: the kick's robots (" +
                                    std::string(o.goalie_poses.empty() ? "striker" : "striker and goalie") +
                                    ") do not match the log's " + std::to_string(robots));
   const KickEnd end = KickEndOf(o, field_, ball_);
@@ -88,11 +88,11 @@ void EpisodeLog::AddKick(const sim::KickOutcome& o) {
 void EpisodeLog::AddDive(const sim::DiveTrialResult& r) {
   const std::size_t n = r.trace.size();
   if (n == 0 || r.trace.front().t_s != 0)
-    throw robot_models::InputError("monitor log: the dive was not recorded from its placement "
+    throw core::InputError("monitor log: the dive was not recorded from its placement "
                                    "(expected DiveTrialOptions::trace_cycles_before = "
                                    "kFromPlacement)");
   if (options_.robots.size() != 1)
-    throw robot_models::InputError("monitor log: a dive log holds one robot, not " +
+    throw core::InputError("monitor log: a dive log holds one robot, not " +
                                    std::to_string(options_.robots.size()));
   std::vector<Frame> frames(n);
   for (std::size_t c = 0; c < n; ++c) {

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <cstdio>
 
-#include "learning/atomic_file.h"
-#include "robot_models/input_error.h"
+#include "core/atomic_file.h"
+#include "core/error.h"
 
 namespace monitor {
 namespace {
@@ -163,7 +163,7 @@ int LogStride(const std::string& flag, double step_s, double cycle_s) {
     char buf[160];
     std::snprintf(buf, sizeof buf, "%s: '%g': expected a positive multiple of the %g s cycle", flag.c_str(),
                   step_s, cycle_s);
-    throw robot_models::InputError(buf);
+    throw core::InputError(buf);
   }
   return static_cast<int>(std::lround(n));
 }
@@ -204,7 +204,7 @@ std::string Gunzip(const std::string& bytes, const std::string& path) {
     rc = inflate(&z, Z_NO_FLUSH);
     if (rc != Z_OK && rc != Z_STREAM_END) {
       inflateEnd(&z);
-      throw robot_models::InputError(path + ": not valid gzip data");
+      throw core::InputError(path + ": not valid gzip data");
     }
     out.append(buf, sizeof buf - z.avail_out);
   }
@@ -214,11 +214,11 @@ std::string Gunzip(const std::string& bytes, const std::string& path) {
 }  // namespace
 
 void WriteMonitorLog(const std::string& path, const std::string& text) {
-  learning::WriteFileAtomically(path, EndsWith(path, ".gz") ? Gzip(text) : text);
+  core::WriteFileAtomically(path, EndsWith(path, ".gz") ? Gzip(text) : text);
 }
 
 std::string ReadMonitorLog(const std::string& path) {
-  const std::string bytes = learning::ReadFile(path);
+  const std::string bytes = core::ReadFile(path);
   const bool gz = bytes.size() >= 2 && static_cast<unsigned char>(bytes[0]) == 0x1f &&
                   static_cast<unsigned char>(bytes[1]) == 0x8b;
   return gz ? Gunzip(bytes, path) : bytes;

@@ -64,12 +64,12 @@ class MonitorLogWriter {
 };
 
 // the cycles to log: every n-th (n = step / cycle) from the first, and the last one. Throws
-// robot_models::InputError naming `flag` unless step is a positive whole multiple of cycle.
+// core::InputError naming `flag` unless step is a positive whole multiple of cycle.
 int LogStride(const std::string& flag, double step_s, double cycle_s);
 
 // writes the text to path atomically (never a torn file), gzip-compressed when path ends in ".gz"
 void WriteMonitorLog(const std::string& path, const std::string& text);
-// a log file's text, gunzipped if it is gzip data; throws robot_models::InputError if unreadable
+// a log file's text, gunzipped if it is gzip data; throws core::InputError if unreadable
 std::string ReadMonitorLog(const std::string& path);
 
 }  // namespace monitor

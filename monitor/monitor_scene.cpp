@@ -2,7 +2,7 @@
 
 #include <cstdio>
 
-#include "robot_models/input_error.h"
+#include "core/error.h"
 
 namespace monitor {
 namespace {
@@ -124,7 +124,7 @@ const BodyLook kLooks[] = {
 
 SceneNode Robot(const robot_models::RobotModel& model, int robot, const RobotEntry& entry) {
   if (entry.number < 1 || entry.number > 11)
-    throw robot_models::InputError("monitor log: robot number " + std::to_string(entry.number) +
+    throw core::InputError("monitor log: robot number " + std::to_string(entry.number) +
                                    ": expected 1..11");
   const std::string team = entry.left_team ? "matLeft" : "matRight";
   const std::string num = "matNum" + std::to_string(entry.number);
@@ -132,7 +132,7 @@ SceneNode Robot(const robot_models::RobotModel& model, int robot, const RobotEnt
   for (const BodyLook& look : kLooks) {
     const int b = model.FindBody(look.body);
     if (b < 0)
-      throw robot_models::InputError(std::string("monitor log: the robot model has no body '") +
+      throw core::InputError(std::string("monitor log: the robot model has no body '") +
                                      look.body + "' (expected SimSpark's Nao type 4)");
     SceneNode body;
     body.source = {PoseSource::kBody, robot, b};

@@ -42,7 +42,7 @@ struct RobotEntry {
 };
 
 // every root node of the scene in the server's order; robots[i] is robot i of the recorded world.
-// Throws robot_models::InputError if the model lacks one of the type-4 bodies or a number is not
+// Throws core::InputError if the model lacks one of the type-4 bodies or a number is not
 // in 1..11.
 std::vector<SceneNode> BuildServerScene(const robot_models::RobotModel& model,
                                         const sim::FieldSpec& field, const sim::BallSpec& ball,

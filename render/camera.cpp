@@ -3,13 +3,13 @@
 #include <cmath>
 #include <limits>
 
-#include "robot_models/input_error.h"
+#include "core/error.h"
 
 namespace render {
 
 using Eigen::Matrix4d;
 using Eigen::Vector3d;
-using robot_models::InputError;
+using core::InputError;
 
 std::vector<std::string> CameraNames() { return {"side", "behind", "top", "goal"}; }
 

@@ -32,7 +32,7 @@ std::vector<std::string> CameraNames();
 // along the kick direction), "top" (orthographic, the whole field or `zoom`), "goal" (from behind the
 // goal at x = +half length, looking back toward −x at the focus). `focus_W` is usually the ball;
 // kick_angle_rad is the kick direction (0 = +x, positive toward +y). `zoom` is used by "top" only.
-// Throws robot_models::InputError on an unknown name (listing the valid ones) or an empty zoom box.
+// Throws core::InputError on an unknown name (listing the valid ones) or an empty zoom box.
 Camera MakeCamera(const std::string& name, const Eigen::Vector3d& focus_W, double kick_angle_rad,
                   const std::optional<ZoomBox>& zoom = std::nullopt, double field_half_length_m = 15.0);
 
@@ -48,7 +48,7 @@ Eigen::Vector2d Project(const Camera& camera, int w, int h, const Eigen::Vector3
 // world size of one output pixel at p_W (for constant-screen-size lines and markers)
 double PixelSizeAt(const Camera& camera, int w, int h, const Eigen::Vector3d& p_W);
 
-// throws robot_models::InputError if the camera cannot be used (eye = target, up parallel to the view
+// throws core::InputError if the camera cannot be used (eye = target, up parallel to the view
 // direction, bad fov, near/far or ortho box)
 void CheckCamera(const Camera& camera);
 

@@ -9,7 +9,7 @@
 #include "render/font.h"
 #include "render/renderer.h"
 #include "render/scene.h"
-#include "robot_models/input_error.h"
+#include "core/error.h"
 
 namespace render {
 
@@ -18,7 +18,7 @@ namespace {
 using Eigen::Vector2d;
 using Eigen::Vector3d;
 using Eigen::Vector4f;
-using robot_models::InputError;
+using core::InputError;
 
 const Vector4f kChartBackground{0.11f, 0.12f, 0.14f, 1.0f};
 const Vector4f kText{0.95f, 0.95f, 0.95f, 1.0f};

@@ -23,7 +23,7 @@ struct PolicyMapBlock {
 
 // a top view of the blocks' area together with the +x goal (the whole field if there are no blocks)
 // with one arrow per learned block coloured by value01, a colour scale bar, the title on top and a
-// legend naming value_label at the bottom. Throws robot_models::InputError on a block with min >= max,
+// legend naming value_label at the bottom. Throws core::InputError on a block with min >= max,
 // a non-finite angle, a value outside [0,1], or an image smaller than 160×120.
 Image RenderPolicyMap(const std::vector<PolicyMapBlock>& blocks, const sim::FieldSpec& field,
                       const std::string& title, const std::string& value_label, int w, int h);
@@ -55,7 +55,7 @@ struct Phase1Bounds {
 
 // nearest-sample shading of fitness over (radius, offset), the annealing path through the accepted
 // points in order, rejected points as small dots, the best point ringed, axes with ticks and labels,
-// and a fitness colour bar. Throws robot_models::InputError on bounds with min >= max, a point outside
+// and a fitness colour bar. Throws core::InputError on bounds with min >= max, a point outside
 // the bounds or with a non-finite value, or an image smaller than 160×120.
 Image RenderPhase1Map(const std::vector<Phase1Point>& points, const Phase1Bounds& bounds, int w, int h,
                       const std::string& title = "PHASE 1: FITNESS OVER KICK STAND POSITION");

@@ -8,14 +8,14 @@
 #include <stdexcept>
 #include <string_view>
 
-#include "learning/atomic_file.h"
-#include "robot_models/input_error.h"
+#include "core/atomic_file.h"
+#include "core/error.h"
 
 namespace render {
 
 Image::Image(int width, int height, const Eigen::Vector4f& fill) : w(width), h(height) {
   if (width <= 0 || height <= 0)
-    throw robot_models::InputError("image: size " + std::to_string(width) + "x" + std::to_string(height) +
+    throw core::InputError("image: size " + std::to_string(width) + "x" + std::to_string(height) +
                                    " (expected positive width and height)");
   rgba.resize(static_cast<size_t>(w) * h * 4);
   const uint8_t px[4] = {ToByte(fill[0]), ToByte(fill[1]), ToByte(fill[2]), ToByte(fill[3])};
@@ -32,7 +32,7 @@ namespace {
 
 void CheckImage(const Image& image, const std::string& what) {
   if (image.w <= 0 || image.h <= 0 || image.rgba.size() != static_cast<size_t>(image.w) * image.h * 4)
-    throw robot_models::InputError(what + ": image " + std::to_string(image.w) + "x" + std::to_string(image.h) +
+    throw core::InputError(what + ": image " + std::to_string(image.w) + "x" + std::to_string(image.h) +
                                    " with " + std::to_string(image.rgba.size()) +
                                    " bytes (expected positive size and w*h*4 bytes)");
 }
@@ -82,11 +82,11 @@ std::vector<uint8_t> EncodePng(const Image& image) {
 }
 
 void WritePng(const std::string& path, const Image& image) {
-  if (path.empty()) throw robot_models::InputError("png: empty output path (expected a file name)");
+  if (path.empty()) throw core::InputError("png: empty output path (expected a file name)");
   const std::vector<uint8_t> bytes = EncodePng(image);
   // the table files' writer: temporary file in the target's folder, fsync, rename; and its gate, so
-  // under mpirun only the output rank writes (learning::SetFileWritesEnabled)
-  learning::WriteFileAtomically(
+  // under mpirun only the output rank writes (core::SetFileWritesEnabled)
+  core::WriteFileAtomically(
       path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 

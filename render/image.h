@@ -22,14 +22,14 @@ struct Image {
 uint8_t ToByte(float c);
 
 // PNG bytes of the image: 8-bit RGBA, fixed settings (zlib level 6, all row filters, no time or text
-// chunks), so equal images give equal bytes. Throws robot_models::InputError if the image's size and
+// chunks), so equal images give equal bytes. Throws core::InputError if the image's size and
 // buffer disagree.
 std::vector<uint8_t> EncodePng(const Image& image);
 
-// Writes the PNG with learning::WriteFileAtomically (a temporary file in the same folder, fsynced and
+// Writes the PNG with core::WriteFileAtomically (a temporary file in the same folder, fsynced and
 // renamed over `path`), so a failure leaves no partial file, and like every file kicklab writes it
-// does nothing while learning::FileWritesEnabled() is false (the non-output ranks under mpirun).
-// Throws robot_models::InputError naming the path when it cannot be written.
+// does nothing while core::FileWritesEnabled() is false (the non-output ranks under mpirun).
+// Throws core::InputError naming the path when it cannot be written.
 void WritePng(const std::string& path, const Image& image);
 
 // software drawing; all coordinates in pixels with (0,0) the top-left corner of the top-left pixel,

@@ -12,14 +12,14 @@
 #include <stdexcept>
 #include <string>
 
-#include "robot_models/input_error.h"
+#include "core/error.h"
 
 namespace render {
 
 namespace {
 
 using Eigen::Vector3d;
-using robot_models::InputError;
+using core::InputError;
 
 // the process's one OSMesa context; never destroyed, since Mesa tears itself down at exit
 struct GlContext {

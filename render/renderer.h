@@ -27,7 +27,7 @@ struct RenderOptions {
 class Renderer {
  public:
   explicit Renderer(const RenderOptions& options = RenderOptions());
-  // an image of w×h pixels (1..4096 each). Throws robot_models::InputError on a bad size, camera or
+  // an image of w×h pixels (1..4096 each). Throws core::InputError on a bad size, camera or
   // scene item (a mesh without data or with an index out of range, a non-finite pose, ...).
   Image Render(const Scene& scene, const Camera& camera, int w, int h) const;
   const RenderOptions& options() const { return options_; }

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <string>
 
-#include "robot_models/input_error.h"
+#include "core/error.h"
 
 namespace render {
 
@@ -11,7 +11,7 @@ namespace {
 
 using Eigen::Vector3d;
 using Eigen::Vector3f;
-using robot_models::InputError;
+using core::InputError;
 using robot_models::TriangleMesh;
 
 void CheckFinite(const Vector3d& p, const std::string& what) {

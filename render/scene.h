@@ -82,7 +82,7 @@ void AddField(Scene& scene, const sim::FieldSpec& field);
 void AddBall(Scene& scene, const Eigen::Vector3d& p_WBall, double radius_m,
              const Eigen::Vector4f& rgba = kBallColour);
 // every Visual of every body: X_WB[i] is the pose of body i's frame B in world. The visual's colour
-// is multiplied component-wise by `tint`. Throws robot_models::InputError if X_WB has the wrong size or
+// is multiplied component-wise by `tint`. Throws core::InputError if X_WB has the wrong size or
 // a visual has no mesh.
 void AddRobot(Scene& scene, const robot_models::RobotModel& model, const std::vector<Eigen::Isometry3d>& X_WB,
               const Eigen::Vector4f& tint = Eigen::Vector4f::Ones());

@@ -7,9 +7,11 @@
 #include <cmath>
 #include <filesystem>
 
-#include "robot_models/input_error.h"
+#include "core/error.h"
 
 namespace robot_models {
+
+using core::InputError;
 namespace {
 
 constexpr double kMaxMeshCoordinate = 1000;

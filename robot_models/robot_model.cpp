@@ -10,12 +10,14 @@
 #include <map>
 #include <sstream>
 
-#include "robot_models/input_error.h"
+#include "core/error.h"
 #include "core/data_path.h"
 #include "robot_models/mesh_loader.h"
 #include "robot_models/urdf_outline.h"
 
 namespace robot_models {
+
+using core::InputError;
 namespace {
 
 namespace fs = std::filesystem;

@@ -6,10 +6,12 @@
 #include <cstring>
 #include <map>
 
-#include "robot_models/input_error.h"
+#include "core/error.h"
 #include "robot_models/urdf_values.h"
 
 namespace robot_models {
+
+using core::InputError;
 namespace {
 
 constexpr const char* kCapsuleElement = "kicklab:capsule";

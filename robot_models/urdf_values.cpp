@@ -8,10 +8,12 @@
 #include <sstream>
 #include <vector>
 
-#include "robot_models/input_error.h"
+#include "core/error.h"
 #include "robot_models/urdf_outline.h"
 
 namespace robot_models {
+
+using core::InputError;
 namespace {
 
 struct Rule {

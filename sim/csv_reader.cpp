@@ -4,8 +4,8 @@
 #include <cmath>
 #include <cstdlib>
 
-#include "learning/atomic_file.h"
-#include "robot_models/input_error.h"
+#include "core/atomic_file.h"
+#include "core/error.h"
 
 namespace sim {
 namespace {
@@ -47,24 +47,24 @@ CsvTable::CsvTable(const std::string& text, const std::string& name,
     const auto fields = Split(line);
     if (!have_header) {
       if (fields != header_)
-        throw robot_models::InputError(name_ + ":" + std::to_string(line_no) + ": header '" + line +
+        throw core::InputError(name_ + ":" + std::to_string(line_no) + ": header '" + line +
                                        "': expected '" + Joined(header_) + "'");
       have_header = true;
       continue;
     }
     if (fields.size() != header_.size())
-      throw robot_models::InputError(name_ + ":" + std::to_string(line_no) + ": " +
+      throw core::InputError(name_ + ":" + std::to_string(line_no) + ": " +
                                      std::to_string(fields.size()) + " fields: expected " +
                                      std::to_string(header_.size()) + " (" + Joined(header_) + ")");
     rows_.push_back(fields);
     line_.push_back(line_no);
   }
   if (!have_header)
-    throw robot_models::InputError(name_ + ": no header line: expected '" + Joined(header_) + "'");
+    throw core::InputError(name_ + ": no header line: expected '" + Joined(header_) + "'");
 }
 
 CsvTable CsvTable::Read(const std::string& path, const std::vector<std::string>& header) {
-  return CsvTable(learning::ReadFile(path), path, header);
+  return CsvTable(core::ReadFile(path), path, header);
 }
 
 std::string CsvTable::Where(int row, int column) const {
@@ -77,7 +77,7 @@ double CsvTable::Number(int row, int column) const {
   errno = 0;
   const double v = std::strtod(s.c_str(), &end);
   if (s.empty() || end != s.c_str() + s.size() || errno == ERANGE || !std::isfinite(v))
-    throw robot_models::InputError(Where(row, column) + " '" + s + "': expected a finite number");
+    throw core::InputError(Where(row, column) + " '" + s + "': expected a finite number");
   return v;
 }
 
@@ -87,7 +87,7 @@ int CsvTable::Integer(int row, int column) const {
   errno = 0;
   const long v = std::strtol(s.c_str(), &end, 10);
   if (s.empty() || end != s.c_str() + s.size() || errno == ERANGE || v < -1000000 || v > 1000000)
-    throw robot_models::InputError(Where(row, column) + " '" + s + "': expected an integer");
+    throw core::InputError(Where(row, column) + " '" + s + "': expected an integer");
   return static_cast<int>(v);
 }
 

@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <limits>
 
-#include "robot_models/input_error.h"
+#include "core/error.h"
 #include "sim/agent_link.h"
 
 namespace sim {
@@ -57,11 +57,11 @@ double ExtentAlong(const World& world, int robot, const Eigen::Vector2d& origin_
 DiveTrialResult RunDiveTrial(World& world, int robot, const GoalieSkills& skills,
                              const DiveTrialOptions& options) {
   if (robot < 0 || robot >= world.NumRobots())
-    throw robot_models::InputError("dive trial: robot " + std::to_string(robot) +
+    throw core::InputError("dive trial: robot " + std::to_string(robot) +
                                    ": expected 0.." + std::to_string(world.NumRobots() - 1));
   for (double t : options.reach_times_s) {
     if (!(t >= 0 && t <= options.duration_s))
-      throw robot_models::InputError("dive trial: reach time " + std::to_string(t) +
+      throw core::InputError("dive trial: reach time " + std::to_string(t) +
                                      " s: expected within 0.." +
                                      std::to_string(options.duration_s) + " s");
   }

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "robot_models/input_error.h"
+#include "core/error.h"
 
 namespace sim {
 namespace {
@@ -19,7 +19,7 @@ GoalieMode ParseGoalieMode(const std::string& text) {
   if (text == "none") return GoalieMode::kNone;
   if (text == "standing") return GoalieMode::kStanding;
   if (text == "diving") return GoalieMode::kDiving;
-  throw robot_models::InputError("--goalie: '" + text + "': expected diving, standing or none");
+  throw core::InputError("--goalie: '" + text + "': expected diving, standing or none");
 }
 
 const char* GoalieModeName(GoalieMode mode) {
@@ -166,7 +166,7 @@ void Goalie::Place(World& world, const Eigen::Vector2d& ball, std::uint64_t seed
     position_ = PositionFor(ball, line_x, spec_.distance_from_line_m, &heading_);
   }
   world.PlaceRobot(robot_, position_.x(), position_.y(), heading_, 0.39);
-  rng_ = learning::Rng(seed);
+  rng_ = core::Rng(seed);
   link_ = std::make_unique<AgentLink>(world.Model(), robot_);
   truth_.clear();
   observed_.clear();

@@ -16,7 +16,7 @@
 #include <string>
 #include <vector>
 
-#include "learning/rng.h"
+#include "core/rng.h"
 #include "sim/agent_link.h"
 #include "sim/skill.h"
 #include "sim/world.h"
@@ -143,7 +143,7 @@ class Goalie {
   GoalieSpec spec_;
   GoalieSkills skills_;
   int robot_;
-  learning::Rng rng_{0};
+  core::Rng rng_{0};
   std::unique_ptr<AgentLink> link_;
   std::deque<Eigen::Vector3d> truth_;        // true ball positions of the last cycles, newest last
   std::vector<BallObservation> observed_;    // what it saw (delayed, noisy), oldest first

@@ -4,7 +4,7 @@
 #include <numbers>
 #include <sstream>
 
-#include "robot_models/input_error.h"
+#include "core/error.h"
 
 namespace sim {
 namespace {
@@ -21,7 +21,7 @@ void InRange(const std::string& what, double v, double lo, double hi, bool lo_op
              const std::string& unit, const std::string& why = "") {
   const bool ok = (lo_open ? v > lo : v >= lo) && v <= hi;
   if (!ok)
-    throw robot_models::InputError(what + ": " + Num(v) + ": expected a number in " +
+    throw core::InputError(what + ": " + Num(v) + ": expected a number in " +
                                    (lo_open ? "(" : "[") + Num(lo) + ", " + Num(hi) + "] " + unit +
                                    (why.empty() ? "" : " (" + why + ")"));
 }
@@ -44,7 +44,7 @@ void CheckKickAngle(const std::string& what, double angle_rad) {
 
 void CheckBallOnField(const std::string& what, double x_m, double y_m) {
   if (!(std::abs(x_m) <= kMaxAbsBallXM && std::abs(y_m) <= kMaxAbsBallYM))
-    throw robot_models::InputError(what + ": " + Num(x_m) + "," + Num(y_m) +
+    throw core::InputError(what + ": " + Num(x_m) + "," + Num(y_m) +
                                    ": expected a ball on the field, |x| <= " + Num(kMaxAbsBallXM) +
                                    " m and |y| <= " + Num(kMaxAbsBallYM) + " m");
 }
@@ -52,7 +52,7 @@ void CheckBallOnField(const std::string& what, double x_m, double y_m) {
 void CheckBallSpeed(const std::string& what, double vx, double vy, double vz) {
   const double speed = std::sqrt(vx * vx + vy * vy + vz * vz);
   if (!(std::isfinite(vx) && std::isfinite(vy) && std::isfinite(vz) && speed <= kMaxBallSpeedMps))
-    throw robot_models::InputError(what + ": " + Num(vx) + "," + Num(vy) + "," + Num(vz) +
+    throw core::InputError(what + ": " + Num(vx) + "," + Num(vy) + "," + Num(vz) +
                                    ": expected a speed of at most " + Num(kMaxBallSpeedMps) + " m/s");
 }
 

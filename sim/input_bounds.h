@@ -1,7 +1,7 @@
 #pragma once
 // What a user may ask of a kick or a ball roll: the physical or useful range of every geometry
 // value that enters the simulator from a flag or a table file. Each check throws
-// robot_models::InputError starting with `what` (a flag such as "--radius" or "<file>: field
+// core::InputError starting with `what` (a flag such as "--radius" or "<file>: field
 // payload.radius_m"), naming the value and the range, so bad input never reaches ODE.
 #include <string>
 

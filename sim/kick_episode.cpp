@@ -3,8 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "learning/rng.h"
-#include "robot_models/input_error.h"
+#include "core/rng.h"
+#include "core/error.h"
 #include "sim/agent_link.h"
 
 namespace sim {
@@ -83,7 +83,7 @@ std::shared_ptr<const WindUpCache> BuildWindUpCache(World& world, const KickSetu
   }
   // the cache replays body states only, not the referee's freeze timers
   if (world.SelfCollisionFreezes() != freezes)
-    throw robot_models::InputError("wind-up cache: the skill trips SimSpark's self-collision rule "
+    throw core::InputError("wind-up cache: the skill trips SimSpark's self-collision rule "
                                    "(joints frozen during its wind-up), which a cached wind-up "
                                    "cannot replay; run it without the cache (--exact-wind-up; for "
                                    "kicklab kick, without --cached-wind-up)");
@@ -193,7 +193,7 @@ KickOutcome RunKickEpisode(World& world, const KickSetup& setup, const KickScena
   const double dt = world.Physics().step_s;
 
   // placement error first, then goalie noise: one stream per episode seed
-  learning::Rng rng(sc.seed);
+  core::Rng rng(sc.seed);
   const double ex = rng.Uniform(-sc.noise.xy_m, sc.noise.xy_m);
   const double ey = rng.Uniform(-sc.noise.xy_m, sc.noise.xy_m);
   const double eh = rng.Uniform(-sc.noise.heading_rad, sc.noise.heading_rad);

@@ -2,8 +2,8 @@
 
 #include <cmath>
 
-#include "learning/atomic_file.h"
-#include "robot_models/input_error.h"
+#include "core/atomic_file.h"
+#include "core/error.h"
 #include "sim/csv_reader.h"
 
 namespace sim {
@@ -16,22 +16,22 @@ std::vector<Placement> ParsePlacements(const std::string& text, const std::strin
     for (int c = 0; c < 2; ++c) {
       const double v = c == 0 ? p.dx_m : p.dy_m;
       if (std::abs(v) > 0.5)
-        throw robot_models::InputError(t.Where(r, c) + " " + t.Text(r, c) +
+        throw core::InputError(t.Where(r, c) + " " + t.Text(r, c) +
                                        ": expected within -0.5..0.5 m");
     }
     if (std::abs(p.dyaw_deg) > 180)
-      throw robot_models::InputError(t.Where(r, 2) + " " + t.Text(r, 2) +
+      throw core::InputError(t.Where(r, 2) + " " + t.Text(r, 2) +
                                      ": expected within -180..180 deg");
     out.push_back(p);
   }
   if (out.empty())
-    throw robot_models::InputError(name + ": no placement rows: expected at least one row of "
+    throw core::InputError(name + ": no placement rows: expected at least one row of "
                                           "dx_m,dy_m,dyaw_deg");
   return out;
 }
 
 std::vector<Placement> ReadPlacements(const std::string& path) {
-  return ParsePlacements(learning::ReadFile(path), path);
+  return ParsePlacements(core::ReadFile(path), path);
 }
 
 KickScenario WithPlacement(const KickScenario& base, const Placement& p) {

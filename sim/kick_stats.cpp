@@ -25,23 +25,23 @@ KickStats SummarizeKicks(const std::vector<KickOutcome>& outcomes, const Fitness
     s.goalie_dived += o.goalie_dived ? 1 : 0;
   }
   s.trials = static_cast<int>(outcomes.size());
-  s.kick_range_m = learning::Summarize(range);
-  s.kick_offset_m = learning::Summarize(offset);
-  s.fitness = learning::Summarize(fitness);
-  s.time_to_contact_s = learning::Summarize(contact);
-  s.max_ball_height_m = learning::Summarize(height);
+  s.kick_range_m = core::Summarize(range);
+  s.kick_offset_m = core::Summarize(offset);
+  s.fitness = core::Summarize(fitness);
+  s.time_to_contact_s = core::Summarize(contact);
+  s.max_ball_height_m = core::Summarize(height);
   return s;
 }
 
 nlohmann::json KickStatsJson(const KickStats& s) {
   return {{"trials", s.trials},
-          {"kick_range_m", learning::SummaryToJson(s.kick_range_m)},
-          {"kick_offset_m", learning::SummaryToJson(s.kick_offset_m)},
-          {"fitness", learning::SummaryToJson(s.fitness)},
+          {"kick_range_m", core::SummaryToJson(s.kick_range_m)},
+          {"kick_offset_m", core::SummaryToJson(s.kick_offset_m)},
+          {"fitness", core::SummaryToJson(s.fitness)},
           {"falls", s.falls},
           {"misses", s.misses},
-          {"time_to_contact_s", learning::SummaryToJson(s.time_to_contact_s)},
-          {"max_ball_height_m", learning::SummaryToJson(s.max_ball_height_m)},
+          {"time_to_contact_s", core::SummaryToJson(s.time_to_contact_s)},
+          {"max_ball_height_m", core::SummaryToJson(s.max_ball_height_m)},
           {"terminals", s.terminals},
           {"goalie_touched", s.goalie_touched},
           {"goalie_dived", s.goalie_dived}};

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "learning/stats.h"
+#include "core/stats.h"
 #include "sim/kick_episode.h"
 #include "sim/kick_placements.h"
 
@@ -21,7 +21,7 @@ double KickFitness(const KickOutcome& outcome, const FitnessWeights& w = {});
 
 struct KickStats {
   int trials = 0;
-  learning::Summary kick_range_m, kick_offset_m, fitness, time_to_contact_s, max_ball_height_m;
+  core::Summary kick_range_m, kick_offset_m, fitness, time_to_contact_s, max_ball_height_m;
   int falls = 0;
   int misses = 0;
   std::map<std::string, int> terminals;  // KickTerminalName -> count (how each kick ended)

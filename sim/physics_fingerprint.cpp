@@ -1,13 +1,13 @@
 #include "sim/physics_fingerprint.h"
 
-#include "learning/fingerprint.h"
+#include "core/fingerprint.h"
 #include "sim/agent_link.h"
 #include "sim/contact_surfaces.h"
 
 namespace sim {
 namespace {
 
-void AddSkill(learning::FingerprintBuilder& f, const std::string& prefix, const Skill& s) {
+void AddSkill(core::FingerprintBuilder& f, const std::string& prefix, const Skill& s) {
   f.Add(prefix + ".foot", static_cast<int>(s.kicking_foot));
   f.Add(prefix + ".start", s.first_kick_frame);
   for (const auto& frame : s.frames) {
@@ -18,7 +18,7 @@ void AddSkill(learning::FingerprintBuilder& f, const std::string& prefix, const 
   }
 }
 
-void AddSurface(learning::FingerprintBuilder& f, SurfaceKind kind) {
+void AddSurface(core::FingerprintBuilder& f, SurfaceKind kind) {
   const Surface s = SideSurface(kind);
   f.Add("surface.bounce", s.bounce_on ? s.bounce : -1.0);
   f.Add("surface.bounce_vel", s.bounce_vel);
@@ -30,7 +30,7 @@ void AddSurface(learning::FingerprintBuilder& f, SurfaceKind kind) {
 }  // namespace
 
 std::string PhysicsFingerprint(const KickContext& ctx) {
-  learning::FingerprintBuilder f;
+  core::FingerprintBuilder f;
   World& w = const_cast<KickContext&>(ctx).GetWorld();
   const FieldSpec& field = w.Field();
   for (double v : {field.length_m, field.width_m, field.goal_width_m, field.goal_depth_m,

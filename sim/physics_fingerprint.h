@@ -4,7 +4,7 @@
 // file records it; `kicklab regress` reports whether it changed.
 #include <string>
 
-#include "sim/kick_batch.h"
+#include "sim/kick_context.h"
 
 namespace sim {
 

@@ -63,14 +63,14 @@ KickFigures FiguresOf(const std::vector<ServerKick>& kicks) {
       if (k.has_elevation) we.push_back(k.launch_elevation_deg);
     }
   }
-  f.range_m = learning::Summarize(range);
-  f.max_ball_z_m = learning::Summarize(z);
-  f.launch_speed_m_s = learning::Summarize(speed);
-  f.launch_elevation_deg = learning::Summarize(elev);
-  f.contact_s = learning::Summarize(contact);
-  f.weak_range_m = learning::Summarize(wr);
-  f.weak_elevation_deg = learning::Summarize(we);
-  f.weak_speed_m_s = learning::Summarize(ws);
+  f.range_m = core::Summarize(range);
+  f.max_ball_z_m = core::Summarize(z);
+  f.launch_speed_m_s = core::Summarize(speed);
+  f.launch_elevation_deg = core::Summarize(elev);
+  f.contact_s = core::Summarize(contact);
+  f.weak_range_m = core::Summarize(wr);
+  f.weak_elevation_deg = core::Summarize(we);
+  f.weak_speed_m_s = core::Summarize(ws);
   return f;
 }
 
@@ -101,8 +101,8 @@ PairedFigures Paired(const std::vector<ServerKick>& s, const std::vector<ServerK
     f.weak_only_server += ws && !wk;
     f.weak_only_kicklab += wk && !ws;
   }
-  f.range_difference_m = learning::Summarize(diff);
-  const learning::Summary sa = learning::Summarize(a), sb = learning::Summarize(b);
+  f.range_difference_m = core::Summarize(diff);
+  const core::Summary sa = core::Summarize(a), sb = core::Summarize(b);
   double cov = 0;
   for (std::size_t i = 0; i < a.size(); ++i) cov += (a[i] - sa.mean) * (b[i] - sb.mean);
   cov /= static_cast<double>(a.size()) - 1.0;

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "learning/stats.h"
+#include "core/stats.h"
 #include "sim/kick_episode.h"
 #include "sim/kick_placements.h"
 
@@ -28,9 +28,9 @@ std::vector<ServerKick> ReadServerBestKicks(const std::string& path);
 
 // one set of kicks (the server's or kicklab's) in the measurements' terms
 struct KickFigures {
-  learning::Summary range_m, max_ball_z_m, launch_speed_m_s, launch_elevation_deg, contact_s;
+  core::Summary range_m, max_ball_z_m, launch_speed_m_s, launch_elevation_deg, contact_s;
   int weak = 0;                 // kicks below weak_below_m
-  learning::Summary weak_range_m, weak_elevation_deg, weak_speed_m_s;
+  core::Summary weak_range_m, weak_elevation_deg, weak_speed_m_s;
 };
 constexpr double kWeakBelowM = 4.5;
 KickFigures FiguresOf(const std::vector<ServerKick>& kicks);
@@ -40,7 +40,7 @@ ServerKick AsServerKick(const KickOutcome& outcome, const Placement& placement,
                         double ball_radius_m);
 
 struct PairedFigures {
-  learning::Summary range_difference_m;  // kicklab - server, kick by kick
+  core::Summary range_difference_m;  // kicklab - server, kick by kick
   double range_correlation = 0;          // Pearson r of the ranges
   int weak_both = 0, weak_only_server = 0, weak_only_kicklab = 0;
 };

@@ -3,8 +3,8 @@
 #include <cstdio>
 #include <stdexcept>
 
-#include "robot_models/input_error.h"
-#include "learning/atomic_file.h"
+#include "core/error.h"
+#include "core/atomic_file.h"
 #include "sim/csv_reader.h"
 
 namespace sim {
@@ -113,7 +113,7 @@ Trace ParseTrace(const std::string& text, const std::string& name) {
     row.t_rel_s = t.Number(r, 1);
     row.body = t.Text(r, 2);
     if (row.body.empty())
-      throw robot_models::InputError(t.Where(r, 2) + " is empty: expected a body name");
+      throw core::InputError(t.Where(r, 2) + " is empty: expected a body name");
     for (int i = 0; i < 3; ++i) row.p_W[i] = t.Number(r, 3 + i);
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) row.R_server(i, j) = t.Number(r, 6 + 3 * i + j);
@@ -129,7 +129,7 @@ Trace ParseTrace(const std::string& text, const std::string& name) {
 }
 
 Trace ReadTrace(const std::string& path) {
-  return ParseTrace(learning::ReadFile(path), path);
+  return ParseTrace(core::ReadFile(path), path);
 }
 
 }  // namespace sim

@@ -11,12 +11,12 @@
 #include <string_view>
 
 #include "core/data_path.h"
-#include "robot_models/input_error.h"
+#include "core/error.h"
 
 namespace sim {
 namespace {
 
-using robot_models::InputError;
+using core::InputError;
 
 constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 // a target this close beyond a limit is the limit itself (degree → radian rounding, e.g. llj4 -130)

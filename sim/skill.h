@@ -46,7 +46,7 @@ struct Skill {
 };
 
 // Parses .skl text. `source_name` names the text in error messages ("ut.skl:12: ..."). Throws
-// robot_models::InputError naming source:line and what was expected on: a missing `skill` header,
+// core::InputError naming source:line and what was expected on: a missing `skill` header,
 // an unknown keyword or joint, a malformed number, a frame length that is not an integer >= 1, a
 // target outside the joint's limits, a gain scale <= 0, a joint twice in one frame or hold, a held
 // joint set by a frame, a joint without a target at the first frame that drives joints, no or two

@@ -1,5 +1,5 @@
 #pragma once
-// Static descriptions of SimSpark's world (spec: ../shared/spec/simspark-world.md, copied facts cited
+// Static descriptions of SimSpark's world (spec: docs/spec/simspark-world.md, copied facts cited
 // per field). Plain data, built once, validated, shared read-only by every World.
 #include <string>
 

@@ -11,6 +11,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "core/fingerprint.h"
 #include "sim/contact_surfaces.h"
 #include "sim/self_collision.h"
 
@@ -64,21 +65,12 @@ struct FeedbackRecord {
 
 Eigen::Vector3d ToEigen(const dReal* v) { return Eigen::Vector3d(v[0], v[1], v[2]); }
 
-void Fnv(std::uint64_t* h, const void* data, std::size_t n) {
-  const auto* p = static_cast<const unsigned char*>(data);
-  for (std::size_t i = 0; i < n; ++i) {
-    *h ^= p[i];
-    *h *= 1099511628211ULL;
-  }
-}
-
 void FnvDouble(std::uint64_t* h, double v) {
   std::uint64_t bits;
   std::memcpy(&bits, &v, sizeof bits);
-  for (int i = 0; i < 8; ++i) {  // little-endian byte order on every host
-    const unsigned char byte = static_cast<unsigned char>(bits >> (8 * i));
-    Fnv(h, &byte, 1);
-  }
+  char bytes[8];
+  for (int i = 0; i < 8; ++i) bytes[i] = static_cast<char>(bits >> (8 * i));  // little-endian on every host
+  *h = core::Fnv1a64(std::string_view(bytes, sizeof bytes), *h);
 }
 
 // one body's state, read and written exactly (the quaternion's bits survive ODE's renormalisation)
@@ -584,7 +576,7 @@ void World::Restore(const WorldSnapshot& s) {
 }
 
 std::uint64_t World::StateHash() const {
-  std::uint64_t h = 14695981039346656037ULL;
+  std::uint64_t h = core::kFnv1a64Offset;
   for (const BodyState& b : Save().bodies) {
     for (int i = 0; i < 3; ++i) FnvDouble(&h, b.p_W[i]);
     FnvDouble(&h, b.q_WB.w());

@@ -3,14 +3,14 @@
 #include <cmath>
 #include <cstdlib>
 
-#include "robot_models/input_error.h"
+#include "core/error.h"
 #include "sim/input_bounds.h"
 
 namespace tools {
 
 double RequireFinite(const std::string& flag, double v) {
   if (!std::isfinite(v))
-    throw robot_models::InputError(flag + ": expected a finite number, got " + std::to_string(v));
+    throw core::InputError(flag + ": expected a finite number, got " + std::to_string(v));
   return v;
 }
 
@@ -32,25 +32,25 @@ std::vector<double> CheckKickFlags(const KickFlags& f) {
 #include <cerrno>
 #include <cstring>
 
-#include "learning/atomic_file.h"
+#include "core/atomic_file.h"
 
 namespace tools {
 void RequireWritableFolder(const std::string& flag, const std::string& path) {
   const std::size_t slash = path.rfind('/');
   const std::string folder = slash == std::string::npos ? "." : path.substr(0, slash + 1);
   if (path.empty() || path.back() == '/' || access(folder.c_str(), W_OK) != 0)
-    throw robot_models::InputError(flag + ": '" + path + "': expected a file in an existing, "
+    throw core::InputError(flag + ": '" + path + "': expected a file in an existing, "
                                    "writable folder");
   struct stat st {};
   if (stat(path.c_str(), &st) == 0 && !S_ISREG(st.st_mode))
-    throw robot_models::InputError(flag + ": '" + path + "': is a folder or a device; expected a "
+    throw core::InputError(flag + ": '" + path + "': is a folder or a device; expected a "
                                    "regular file (new or to be replaced)");
   // access() says yes for /proc and /sys, where no file can be made: create and remove the
   // temporary file the atomic write will use
-  const std::string probe = learning::TempPathFor(path);
+  const std::string probe = core::TempPathFor(path);
   const int fd = open(probe.c_str(), O_WRONLY | O_CREAT | O_CLOEXEC, 0644);
   if (fd < 0)
-    throw robot_models::InputError(flag + ": '" + path + "': cannot create a file in " + folder +
+    throw core::InputError(flag + ": '" + path + "': cannot create a file in " + folder +
                                    " (" + std::strerror(errno) + "); expected a writable folder");
   close(fd);
   unlink(probe.c_str());

@@ -10,6 +10,7 @@
 
 namespace tools {
 
+// "1.5,-2" → {1.5, -2}, strictly (core/number_list.h)
 using core::ParseNumberList;
 // InputError naming the flag unless v is finite (CLI11 accepts "nan" and "inf" as doubles)
 double RequireFinite(const std::string& flag, double v);

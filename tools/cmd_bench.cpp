@@ -6,12 +6,12 @@
 
 #include <sys/resource.h>
 
-#include "learning/rng.h"
-#include "learning/work_pool.h"
-#include "sim/kick_batch.h"
+#include "core/seed_streams.h"
+#include "core/work_pool.h"
+#include "sim/kick_context.h"
+#include "render/kick_scenes.h"
 #include "render/renderer.h"
 #include "sim/scenarios.h"
-#include "tools/render_scenes.h"
 #include "tools/commands.h"
 
 namespace tools {
@@ -63,7 +63,7 @@ std::vector<sim::KickScenario> BenchScenarios(int n, double ball_x) {
   for (int i = 0; i < n; ++i) {
     s[i].ball = {ball_x, 0.0};
     s[i].kick_angle_rad = ball_x > 0 ? 0.02 * (i % 9 - 4) : 0.0;
-    s[i].seed = learning::Rng::ForStream(1, i).NextU64();
+    s[i].seed = core::TrialSeed(1, i);
   }
   return s;
 }
@@ -83,7 +83,7 @@ nlohmann::json BenchKicks(sim::GoalieMode goalie, double ball_x, int n, int jobs
     replayed += o.wind_up_resume_cycle;
     settles_cached += o.goalie_settle_cached;
   }
-  const int cores = jobs == 0 ? learning::OnlineCores() : jobs;
+  const int cores = jobs == 0 ? core::OnlineCores() : jobs;
   return {{"episodes", n},
           {"episodes_per_s", n / wall},
           {"sim_s_per_wall_s", sim_s / wall},
@@ -148,8 +148,8 @@ void AddBenchCommand(CLI::App& app) {
     s.ball = {12.0, 0.0};
     s.record = true;
     const sim::KickOutcome o = ctx.Run(s);
-    const render::Scene scene = KickScene(o, ctx.GetWorld().Model(), ctx.GetWorld().Field());
-    const render::Camera cam = KickCamera("side", o, 0.0, ctx.GetWorld().Field(), 640, 480);
+    const render::Scene scene = render::KickScene(o, ctx.GetWorld().Model(), ctx.GetWorld().Field());
+    const render::Camera cam = render::KickCamera("side", o, 0.0, ctx.GetWorld().Field(), 640, 480);
     render::Renderer renderer;
     renderer.Render(scene, cam, 640, 480);  // context creation and first-frame setup not timed
     const double fps = render::BenchRenderFps(scene, cam, 640, 480, *frames);

@@ -3,7 +3,7 @@
 #include <memory>
 
 #include "core/error.h"
-#include "learning/atomic_file.h"
+#include "core/atomic_file.h"
 #include "learning/protocols/policy_file.h"
 #include "learning/protocols/table3.h"
 #include "learning/protocols/table_header.h"
@@ -72,7 +72,7 @@ void Run(const EvaluateFlags& f) {
                        protocols::Table3Payload(report));
   const std::string md = protocols::Table3Markdown(report, CommandLine());
   if (chain_log) chain_log->Write();
-  learning::WriteFileAtomically(f.out.substr(0, f.out.rfind(".json")) + ".md", md);
+  core::WriteFileAtomically(f.out.substr(0, f.out.rfind(".json")) + ".md", md);
   std::printf("%s", md.c_str());
 }
 

@@ -5,9 +5,9 @@
 #include <cstdio>
 #include <string>
 
-#include "robot_models/input_error.h"
+#include "core/error.h"
 #include "sim/dive_trial.h"
-#include "sim/kick_batch.h"
+#include "sim/kick_context.h"
 #include "sim/kick_trace.h"
 #include "sim/scenarios.h"
 #include "sim/server_kicks.h"

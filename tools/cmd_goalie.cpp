@@ -4,8 +4,8 @@
 
 #include <cstdio>
 
-#include "learning/atomic_file.h"
-#include "robot_models/input_error.h"
+#include "core/atomic_file.h"
+#include "core/error.h"
 #include "sim/dive_trial.h"
 #include "sim/scenarios.h"
 #include "sim/server_trace.h"
@@ -35,7 +35,7 @@ void Run(const GoalieOptions& o) {
   } else if (o.dive == "right") {
     opts.side = sim::Side::kRight;
   } else {
-    throw robot_models::InputError("--dive: '" + o.dive + "': expected left or right");
+    throw core::InputError("--dive: '" + o.dive + "': expected left or right");
   }
   const int log_stride = CheckLogFlags(o.log, "--log", sim::PhysicsSpec{}.step_s);
   constexpr int kTraceCyclesBefore = 5;  // as the server's simspark_trace_dive_nominal.csv
@@ -52,7 +52,7 @@ void Run(const GoalieOptions& o) {
     std::fprintf(stderr, "kicklab goalie: numerical trouble in the physics step\n");
     ExitStatus() = 1;
   }
-  if (!o.csv.empty()) learning::WriteFileAtomically(o.csv, sim::DiveCsv(r));
+  if (!o.csv.empty()) core::WriteFileAtomically(o.csv, sim::DiveCsv(r));
   if (!o.log.path.empty()) LogDive(*world, r, o.log, log_stride);
   if (!o.trace.empty()) {
     const double dt = world->Physics().step_s;
@@ -64,7 +64,7 @@ void Run(const GoalieOptions& o) {
                       "columns and frames as the server's simspark_trace_*.csv; t_s = simulated "
                       "time since the placement; t_rel_s = 0: the percept the first dive command "
                       "is computed from"};
-    learning::WriteFileAtomically(o.trace, sim::TraceCsv(trace));
+    core::WriteFileAtomically(o.trace, sim::TraceCsv(trace));
   }
   if (o.json) {
     // the field order of the contract: the torso time, then the reaches

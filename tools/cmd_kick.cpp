@@ -2,10 +2,10 @@
 #include <algorithm>
 #include <cstdio>
 
-#include "learning/atomic_file.h"
-#include "learning/rng.h"
-#include "robot_models/input_error.h"
-#include "sim/kick_batch.h"
+#include "core/atomic_file.h"
+#include "core/seed_streams.h"
+#include "core/error.h"
+#include "sim/kick_context.h"
 #include "sim/kick_placements.h"
 #include "sim/kick_stats.h"
 #include "sim/kick_trace.h"
@@ -42,7 +42,7 @@ void Run(const KickOptions& o) {
   const int kicks = placements.empty() ? o.trials : static_cast<int>(placements.size());
   if (!o.trace.empty()) {
     if (kicks != 1)
-      throw robot_models::InputError("--trace: " + std::to_string(kicks) +
+      throw core::InputError("--trace: " + std::to_string(kicks) +
                                      " kicks: expected one (--trials 1 or one placement row)");
     RequireWritableFolder("--trace", o.trace);
   }
@@ -55,7 +55,7 @@ void Run(const KickOptions& o) {
     s.offset_m = RequireFinite("--offset", o.offset);
     s.kick_angle_rad = RequireFinite("--angle", o.angle);
     if (o.no_noise) s.noise = {0, 0};
-    s.seed = learning::Rng::ForStream(o.seed, t).NextU64();
+    s.seed = core::TrialSeed(o.seed, t);
     if (!placements.empty()) s = sim::WithPlacement(s, placements[t]);
     scenarios.push_back(s);
   }
@@ -70,7 +70,7 @@ void Run(const KickOptions& o) {
                       "columns and frames as the server's simspark_trace_*.csv; t_s = simulated "
                       "time since the placement (state after the step); t_rel_s = 0: the percept "
                       "the first kick frame is computed from"};
-    learning::WriteFileAtomically(o.trace, sim::TraceCsv(trace));
+    core::WriteFileAtomically(o.trace, sim::TraceCsv(trace));
   } else {
     outcomes = sim::RunKicks(ctx, scenarios, o.jobs);
   }
@@ -95,7 +95,7 @@ void Run(const KickOptions& o) {
   }
   std::printf("skill %s, radius %.4f m, offset %.4f m, angle %.4f rad, %d trials\n", o.skill.c_str(),
               o.radius, o.offset, o.angle, stats.trials);
-  auto line = [](const char* name, const learning::Summary& s) {
+  auto line = [](const char* name, const core::Summary& s) {
     std::printf("  %-18s mean %8.3f  sd %7.3f  min %8.3f  max %8.3f\n", name, s.mean, s.sd, s.min,
                 s.max);
   };

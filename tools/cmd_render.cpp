@@ -14,21 +14,21 @@
 #include "learning/field_grid.h"
 #include "learning/kick_actions.h"
 #include "learning/reward.h"
-#include "learning/rng.h"
+#include "core/seed_streams.h"
 #include "render/charts.h"
 #include "render/font.h"
+#include "render/kick_scenes.h"
 #include "render/renderer.h"
-#include "robot_models/input_error.h"
-#include "sim/kick_batch.h"
+#include "core/error.h"
+#include "sim/kick_context.h"
 #include "tools/cli_util.h"
 #include "tools/commands.h"
-#include "tools/render_scenes.h"
 
 namespace tools {
 namespace {
 
 using Eigen::Vector4f;
-using robot_models::InputError;
+using core::InputError;
 
 void RequirePngPath(const std::string& path) {
   if (path.size() < 5 || path.compare(path.size() - 4, 4, ".png") != 0)
@@ -68,10 +68,10 @@ void DrawKickText(render::Image& image, const std::string& caption, bool goalie)
     Vector4f rgba;
     std::string text;
   };
-  std::vector<Item> items = {{kTrajectoryColour, "BALL (DOT / 0.2 S)"},
-                             {kFootPathColour, "FOOT"},
-                             {kStandColour, "STAND P, AIM"}};
-  if (goalie) items.push_back({kGoalieTint, "GOALIE"});
+  std::vector<Item> items = {{render::kTrajectoryColour, "BALL (DOT / 0.2 S)"},
+                             {render::kFootPathColour, "FOOT"},
+                             {render::kStandColour, "STAND P, AIM"}};
+  if (goalie) items.push_back({render::kGoalieTint, "GOALIE"});
   int width = 0;
   for (const Item& it : items) width += line_h + s + render::TextWidth(it.text, s) + 3 * pad;
   const int y = image.h - pad - line_h - 2 * s;
@@ -92,7 +92,7 @@ void DrawStrikerInset(render::Image& image, const render::Renderer& renderer, co
                       const sim::FieldSpec& field, const std::string& label) {
   if (main.name == "behind" || image.w < 320 || image.h < 240) return;
   const int iw = image.w * 3 / 10, ih = image.h * 3 / 10, pad = image.h >= 400 ? 8 : 4;
-  const render::Camera cam = StrikerCamera(main, out, cycle, field, iw, ih);
+  const render::Camera cam = render::StrikerCamera(main, out, cycle, field, iw, ih);
   render::Image inset = renderer.Render(scene, cam, iw, ih);
   render::FillRect(inset, 0, 0, render::TextWidth(label) + 4, render::kGlyphHeight + 4, {0, 0, 0, 0.55f});
   render::DrawText(inset, 2, 2, label, {1, 1, 1, 1});
@@ -128,22 +128,22 @@ void RunKick(const KickRenderOptions& o) {
   sim::KickContext ctx(ctx_opts);
   // the same placement error as the first trial of `kicklab kick --seed S`
   sim::KickScenario sc =
-      protocols::ScenarioFor(stand, ball[0], ball[1], angle, learning::Rng::ForStream(o.seed, 0).NextU64());
+      protocols::ScenarioFor(stand, ball[0], ball[1], angle, core::TrialSeed(o.seed, 0));
   sc.record = true;
   const sim::KickOutcome out = ctx.Run(sc);
 
   const robot_models::RobotModel& model = ctx.GetWorld().Model();
   const sim::FieldSpec& field = ctx.GetWorld().Field();
   const double dt = ctx.GetWorld().Physics().step_s;
-  const render::Camera cam = KickCamera(o.camera, out, angle, field, o.width, o.height);
+  const render::Camera cam = render::KickCamera(o.camera, out, angle, field, o.width, o.height);
   const render::Renderer renderer;
   const bool goalie = !out.goalie_poses.empty();
   const std::string summary = "RANGE " + Fixed(out.kick_range_m, 2) + " M  OFFSET " +
                               Fixed(out.kick_offset_m, 2) + " M  " +
                               sim::KickTerminalName(out.terminal) + (out.fell ? "  FELL" : "");
 
-  render::Scene scene = KickScene(out, model, field, -1);
-  AddKickOverlays(scene, out, angle, -1);
+  render::Scene scene = render::KickScene(out, model, field, -1);
+  render::AddKickOverlays(scene, out, angle, -1);
   render::Image still = renderer.Render(scene, cam, o.width, o.height);
   DrawStrikerInset(still, renderer, scene, cam, out, -1, field, "STRIKER AT CONTACT");
   DrawKickText(still, summary, goalie);
@@ -154,8 +154,8 @@ void RunKick(const KickRenderOptions& o) {
     // evenly spaced from the first to the last recorded cycle
     const int c = o.frames == 1 ? n - 1
                                 : static_cast<int>(std::lround(static_cast<double>(i) * (n - 1) / (o.frames - 1)));
-    render::Scene fs = KickScene(out, model, field, c);
-    AddKickOverlays(fs, out, angle, c);
+    render::Scene fs = render::KickScene(out, model, field, c);
+    render::AddKickOverlays(fs, out, angle, c);
     render::Image frame = renderer.Render(fs, cam, o.width, o.height);
     DrawStrikerInset(frame, renderer, fs, cam, out, c, field, "STRIKER");
     DrawKickText(frame, "T " + Fixed((c + 1) * dt, 2) + " S  FRAME " + std::to_string(i + 1) + "/" +
@@ -170,7 +170,7 @@ void RunKick(const KickRenderOptions& o) {
                             {"touched", out.touched},
                             {"fell", out.fell},
                             {"cycles", n},
-                            {"contact_cycle", ContactCycle(out)},
+                            {"contact_cycle", render::ContactCycle(out)},
                             {"time_to_contact_s", out.time_to_contact_s}};
   std::printf("%s\n", j.dump().c_str());
 }
@@ -232,97 +232,38 @@ struct Phase1RenderOptions {
   std::string out;
 };
 
-struct TraceRow {
-  double radius, offset, fitness, best_radius, best_offset, best_fitness;
-  bool accepted;
-};
-
-// the whole field must be a number (from_chars accepts nan and inf, as the trace writer emits)
-double ParseField(const std::string& text, const std::string& where, const std::string& column) {
-  double v = 0;
-  const char* end = text.data() + text.size();
-  const auto r = std::from_chars(text.data(), end, v);
-  if (text.empty() || r.ec != std::errc() || r.ptr != end)
-    throw InputError(where + ": column " + column + ": '" + text + "' (expected a number)");
-  return v;
-}
-
-std::vector<TraceRow> ReadTrace(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open the phase-1 trace (expected a readable CSV file)");
-  std::stringstream buf;
-  buf << in.rdbuf();
-  const std::string text = buf.str();
-  std::vector<std::string> lines;
-  std::stringstream ss(text);
-  for (std::string line; std::getline(ss, line);) {
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    lines.push_back(line);
-  }
-  const std::string header = learning::AnnealTraceCsvHeader();
-  if (lines.empty() || lines[0] != header)
-    throw InputError(path + ":1: unknown header '" + (lines.empty() ? "" : lines[0]) + "' (expected '" +
-                     header + "')");
-  std::vector<std::string> columns;
-  {
-    std::stringstream hs(header);
-    for (std::string c; std::getline(hs, c, ',');) columns.push_back(c);
-  }
-  std::vector<TraceRow> rows;
-  for (size_t i = 1; i < lines.size(); ++i) {
-    const std::string where = path + ":" + std::to_string(i + 1);
-    std::vector<std::string> f;
-    std::stringstream ls(lines[i]);
-    for (std::string c; std::getline(ls, c, ',');) f.push_back(c);
-    if (!lines[i].empty() && lines[i].back() == ',') f.push_back("");
-    if (f.size() != columns.size())
-      throw InputError(where + ": " + std::to_string(f.size()) + " fields (expected " +
-                       std::to_string(columns.size()) + ": " + header + ")");
-    std::vector<double> v(f.size());
-    for (size_t k = 0; k < f.size(); ++k) v[k] = ParseField(f[k], where, columns[k]);
-    if (v[0] < 0 || v[0] != std::floor(v[0]))
-      throw InputError(where + ": column iteration: '" + f[0] + "' (expected a whole number >= 0)");
-    if (f[5] != "0" && f[5] != "1")
-      throw InputError(where + ": column accepted: '" + f[5] + "' (expected 0 or 1)");
-    for (size_t k : {2, 3, 9, 10})
-      if (!std::isfinite(v[k])) throw InputError(where + ": column " + columns[k] + ": expected a finite number");
-    rows.push_back({v[2], v[3], v[4], v[9], v[10], v[11], f[5] == "1"});
-  }
-  if (rows.empty()) throw InputError(path + ": no rows after the header (expected one per evaluation)");
-  return rows;
-}
-
 void RunPhase1(const Phase1RenderOptions& o) {
   RequirePngPath(o.out);
-  const std::vector<TraceRow> rows = ReadTrace(o.trace);
+  const std::vector<learning::AnnealTraceRow> rows = learning::ReadAnnealTraceCsv(o.trace);
   // phase 1 searches the annealer's default box; widen it if a trace reaches outside
   const learning::AnnealConfig cfg;
   render::Phase1Bounds b{cfg.lower.x(), cfg.upper.x(), cfg.lower.y(), cfg.upper.y()};
-  const TraceRow& last = rows.back();
+  const learning::AnnealTraceRow& last = rows.back();
   std::vector<render::Phase1Point> points;
   bool best_marked = false;
   int skipped = 0;
-  for (const TraceRow& r : rows) {
-    if (!std::isfinite(r.fitness)) {  // a failed evaluation: nothing to shade
+  for (const learning::AnnealTraceRow& r : rows) {
+    if (!std::isfinite(r.candidate_fitness)) {  // a failed evaluation: nothing to shade
       ++skipped;
       continue;
     }
-    b.radius_min = std::min(b.radius_min, r.radius), b.radius_max = std::max(b.radius_max, r.radius);
-    b.offset_min = std::min(b.offset_min, r.offset), b.offset_max = std::max(b.offset_max, r.offset);
-    render::Phase1Point p{r.radius, r.offset, r.fitness, r.accepted, false};
-    if (!best_marked && r.radius == last.best_radius && r.offset == last.best_offset) p.is_best = best_marked = true;
+    const double radius = r.candidate.x(), offset = r.candidate.y();
+    b.radius_min = std::min(b.radius_min, radius), b.radius_max = std::max(b.radius_max, radius);
+    b.offset_min = std::min(b.offset_min, offset), b.offset_max = std::max(b.offset_max, offset);
+    render::Phase1Point p{radius, offset, r.candidate_fitness, r.accepted, false};
+    if (!best_marked && radius == last.best.x() && offset == last.best.y()) p.is_best = best_marked = true;
     points.push_back(p);
   }
   // short enough for 640 pixels at the charts' text scale
-  const std::string title = "PHASE 1: BEST R " + Fixed(last.best_radius, 3) + " M  O " + Fixed(last.best_offset, 3) +
+  const std::string title = "PHASE 1: BEST R " + Fixed(last.best.x(), 3) + " M  O " + Fixed(last.best.y(), 3) +
                             " M  FITNESS " + Fixed(last.best_fitness, 1);
   const render::Image image = render::RenderPhase1Map(points, b, o.width, o.height, title);
   render::WritePng(o.out, image);
   const nlohmann::json j = {{"out", o.out},
                             {"rows", rows.size()},
                             {"skipped_non_finite", skipped},
-                            {"best_radius_m", last.best_radius},
-                            {"best_offset_m", last.best_offset},
+                            {"best_radius_m", last.best.x()},
+                            {"best_offset_m", last.best.y()},
                             {"best_fitness", last.best_fitness}};
   std::printf("%s\n", j.dump().c_str());
 }

@@ -3,8 +3,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
-#include "learning/atomic_file.h"
-#include "robot_models/input_error.h"
+#include "core/atomic_file.h"
+#include "core/error.h"
 #include "sim/input_bounds.h"
 #include "sim/scenarios.h"
 #include "tools/cli_util.h"
@@ -41,7 +41,7 @@ void RunBall(const BallOptions& o) {
       csv << i * world->Physics().step_s << ',' << q.x() << ',' << q.y() << ',' << q.z() << ','
           << w.x() << ',' << w.y() << ',' << w.z() << '\n';
     }
-    learning::WriteFileAtomically(o.csv, csv.str());
+    core::WriteFileAtomically(o.csv, csv.str());
   }
   // in play and still rolling when --max-s ran out: not at rest
   const bool rolling = r.velocities.back().norm() >= o.rest_speed;
@@ -64,7 +64,7 @@ struct StandOptions {
 void RunStandCommand(const StandOptions& o) {
   const double seconds = RequireFinite("--seconds", o.seconds);
   if (seconds <= 0 || seconds > 3600)
-    throw robot_models::InputError("--seconds: expected a duration in (0, 3600] s");
+    throw core::InputError("--seconds: expected a duration in (0, 3600] s");
   auto world = sim::MakeDefaultWorld(1);
   const sim::StandResult r = sim::RunStand(*world, 0, seconds);
   if (!o.csv.empty()) {
@@ -73,7 +73,7 @@ void RunStandCommand(const StandOptions& o) {
     csv << "cycle,t_s,torso_z_m\n";
     for (std::size_t i = 0; i < r.torso_z.size(); ++i)
       csv << i + 1 << ',' << (i + 1) * world->Physics().step_s << ',' << r.torso_z[i] << '\n';
-    learning::WriteFileAtomically(o.csv, csv.str());
+    core::WriteFileAtomically(o.csv, csv.str());
   }
   const nlohmann::json j = {{"torso_z_final_m", r.torso_z_final_m},
                             {"torso_z_min_m", r.torso_z_min_m},

@@ -3,8 +3,8 @@
 #include <exception>
 #include <string>
 
-#include "robot_models/input_error.h"
-#include "learning/atomic_file.h"
+#include "core/error.h"
+#include "core/atomic_file.h"
 #include "tools/commands.h"
 #include "tools/mpi_units.h"
 
@@ -31,7 +31,7 @@ int Finish(int status) {
 int main(int argc, char** argv) {
   tools::InitMpiIfLaunched(&argc, &argv);
   if (!tools::IsOutputRank()) {
-    learning::SetFileWritesEnabled(false);
+    core::SetFileWritesEnabled(false);
     if (!std::freopen("/dev/null", "w", stdout) || !std::freopen("/dev/null", "w", stderr)) return 1;
   }
   for (int i = 0; i < argc; ++i) tools::g_command_line += (i ? " " : "") + std::string(argv[i]);
@@ -58,7 +58,7 @@ int main(int argc, char** argv) {
   } catch (const CLI::ParseError& e) {
     std::fprintf(stderr, "kicklab: error: %s\n", e.what());
     return Finish(2);
-  } catch (const robot_models::InputError& e) {
+  } catch (const core::InputError& e) {
     std::fprintf(stderr, "kicklab: error: %s\n", e.what());
     return Finish(2);
   } catch (const std::exception& e) {

@@ -3,7 +3,7 @@
 #include <filesystem>
 
 #include "learning/protocols/kick_mdp.h"
-#include "robot_models/input_error.h"
+#include "core/error.h"
 #include "monitor/episode_log.h"
 #include "tools/cli_util.h"
 
@@ -43,7 +43,7 @@ int CheckLogFlags(const LogFlags& f, const std::string& flag, double cycle_s) {
   if (f.path.empty()) return stride;
   std::error_code ec;
   if (std::filesystem::is_directory(f.path, ec))
-    throw robot_models::InputError(flag + ": '" + f.path + "': expected a file name, not a folder");
+    throw core::InputError(flag + ": '" + f.path + "': expected a file name, not a folder");
   RequireWritableFolder(flag, f.path);
   return stride;
 }

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "sim/dive_trial.h"
-#include "sim/kick_batch.h"
+#include "sim/kick_context.h"
 #include "learning/protocols/stand.h"
 
 namespace tools {

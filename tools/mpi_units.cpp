@@ -16,8 +16,8 @@
 #include <exception>
 #include <vector>
 
-#include "learning/work_pool.h"
-#include "robot_models/input_error.h"
+#include "core/work_pool.h"
+#include "core/error.h"
 #endif
 
 namespace tools {
@@ -60,8 +60,8 @@ void CheckSame(int value, const char* what) {
                              "); every rank must run the same command");
 }
 
-std::vector<std::string> MpiRunUnits(int num_units, const learning::UnitWork& work,
-                                     const learning::PoolOptions& opts) {
+std::vector<std::string> MpiRunUnits(int num_units, const core::UnitWork& work,
+                                     const core::PoolOptions& opts) {
   // all ranks must make the same calls, or the collectives below would pair up wrongly
   CheckSame(num_units, "the number of work units");
 
@@ -74,7 +74,7 @@ std::vector<std::string> MpiRunUnits(int num_units, const learning::UnitWork& wo
     std::string bytes;
     try {
       bytes = work(unit);
-    } catch (const robot_models::InputError& e) {
+    } catch (const core::InputError& e) {
       status = kBadInput;
       bytes = e.what();
     } catch (const std::exception& e) {
@@ -138,7 +138,7 @@ std::vector<std::string> MpiRunUnits(int num_units, const learning::UnitWork& wo
     }
   }
   if (error_unit >= 0) {
-    if (error_status == kBadInput) throw robot_models::InputError(error_text);
+    if (error_status == kBadInput) throw core::InputError(error_text);
     throw std::runtime_error(error_text);
   }
   for (int unit = 0; unit < num_units; ++unit)
@@ -158,7 +158,7 @@ bool InitMpiIfLaunched(int* argc, char*** argv) {
   MPI_Comm_rank(MPI_COMM_WORLD, &g_rank);
   MPI_Comm_size(MPI_COMM_WORLD, &g_size);
   g_active = true;
-  learning::SetUnitRunner(MpiRunUnits);
+  core::SetUnitRunner(MpiRunUnits);
   return true;
 }
 
@@ -169,7 +169,7 @@ bool IsOutputRank() { return g_rank == 0; }
 
 void FinalizeMpi() {
   if (!g_active) return;
-  learning::SetUnitRunner({});
+  core::SetUnitRunner({});
   int finalized = 0;
   MPI_Finalized(&finalized);
   if (!finalized) MPI_Finalize();

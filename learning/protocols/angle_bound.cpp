@@ -4,7 +4,7 @@
 #include <cstdlib>
 
 #include "learning/kick_actions.h"
-#include "learning/rng.h"
+#include "core/seed_streams.h"
 
 namespace protocols {
 
@@ -31,8 +31,7 @@ AngleBound BestFixedAngle(KickMdp& mdp, int block, int kicks, int stride, std::u
     std::vector<MdpKick> batch;
     for (int a : of)
       for (int k = 0; k < kicks; ++k) {
-        const std::uint64_t stream = (round << 40) ^ (static_cast<std::uint64_t>(a) << 20) ^ k;
-        learning::Rng rng(learning::Rng::ForStream(seed, stream).NextU64());
+        core::Rng rng(core::GridSeed(seed, round, static_cast<std::uint64_t>(a), k));
         const auto ball = grid.UniformPointIn(block, rng);
         batch.push_back({ball.x(), ball.y(), learning::AngleOfAction(a), rng.NextU64()});
       }

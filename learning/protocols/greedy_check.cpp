@@ -1,7 +1,7 @@
 #include "learning/protocols/greedy_check.h"
 
 #include "learning/kick_actions.h"
-#include "learning/rng.h"
+#include "core/seed_streams.h"
 
 namespace protocols {
 
@@ -12,7 +12,7 @@ std::vector<GreedyCheck> CheckGreedy(KickMdp& mdp, const learning::QTable& table
   for (std::size_t i = 0; i < blocks.size(); ++i) {
     const double angle = learning::AngleOfAction(table.GreedyAction(blocks[i]));
     for (int k = 0; k < kicks; ++k) {
-      learning::Rng rng = learning::Rng::ForStream(seed ^ 0x5eedULL, i * 100000 + k);
+      core::Rng rng = core::GreedyCheckRng(seed, i, k);
       const auto ball = mdp.StartIn(blocks[i], rng);
       batch.push_back({ball.x(), ball.y(), angle, rng.NextU64()});
     }

@@ -27,7 +27,7 @@ KickMdp::KickMdp(sim::KickContext& context, Stand stand, learning::FieldGrid gri
   learning::ValidateRewardSpec(reward_);
 }
 
-Eigen::Vector2d KickMdp::StartIn(int block, learning::Rng& rng) const {
+Eigen::Vector2d KickMdp::StartIn(int block, core::Rng& rng) const {
   return grid_.UniformPointIn(block, rng);
 }
 

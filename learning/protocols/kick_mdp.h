@@ -18,8 +18,8 @@
 #include "learning/q_learning.h"
 #include "learning/reward.h"
 #include "learning/protocols/stand.h"
-#include "learning/rng.h"
-#include "sim/kick_batch.h"
+#include "core/rng.h"
+#include "sim/kick_context.h"
 
 namespace protocols {
 
@@ -49,7 +49,7 @@ class KickMdp {
           learning::FieldGrid grid = learning::FieldGrid(), learning::RewardSpec reward = {});
 
   // a uniform random ball position in `block` (the start of an episode), drawn from `rng`
-  Eigen::Vector2d StartIn(int block, learning::Rng& rng) const;
+  Eigen::Vector2d StartIn(int block, core::Rng& rng) const;
 
   MdpStep Step(const MdpKick& kick);
   // worker processes (1 = this process, 0 = all cores); results in kick order

@@ -3,9 +3,9 @@
 #include <cstdio>
 
 #include "core/progress.h"
-#include "learning/atomic_file.h"
+#include "core/atomic_file.h"
 #include "learning/protocols/table_header.h"
-#include "learning/rng.h"
+#include "core/seed_streams.h"
 
 namespace protocols {
 
@@ -15,7 +15,7 @@ std::vector<sim::KickScenario> Phase1Kicks(double radius_m, double offset_m, int
   for (int k = 0; k < count; ++k) {
     s[k].radius_m = radius_m;
     s[k].offset_m = offset_m;
-    s[k].seed = learning::Rng::ForStream(seed, stream_base + k).NextU64();
+    s[k].seed = core::TrialSeed(seed, stream_base + k);
   }
   return s;
 }
@@ -29,7 +29,7 @@ Phase1Result RunPhase1(sim::KickContext& ctx, const Phase1Options& o) {
 
   const core::Progress progress(o.progress);
   auto fitness = [&](const Eigen::Vector2d& x, int) {
-    const auto kicks = Phase1Kicks(x.x(), x.y(), o.kicks, o.seed, kPhase1SearchStreams);
+    const auto kicks = Phase1Kicks(x.x(), x.y(), o.kicks, o.seed, core::kPhase1Search);
     return sim::SummarizeKicks(sim::RunKicks(ctx, kicks, o.jobs)).fitness.mean;
   };
   auto on_row = [&](const learning::AnnealTraceRow& row) {
@@ -41,11 +41,11 @@ Phase1Result RunPhase1(sim::KickContext& ctx, const Phase1Options& o) {
                   row.current.x(), row.current.y(), row.best_fitness, row.best.x(), row.best.y());
     progress.Report(line, row.iteration + 1, o.iterations + 1);
   };
-  learning::Rng rng = learning::Rng::ForStream(o.seed, kPhase1AnnealStream);
+  core::Rng rng = core::Rng::ForStream(o.seed, core::kPhase1Anneal);
   r.search = learning::Anneal(r.config, fitness, rng, on_row);
 
   const auto final_kicks =
-      Phase1Kicks(r.search.best.x(), r.search.best.y(), o.final_kicks, o.seed, kPhase1FinalStreams);
+      Phase1Kicks(r.search.best.x(), r.search.best.y(), o.final_kicks, o.seed, core::kPhase1Final);
   r.at_optimum = sim::SummarizeKicks(sim::RunKicks(ctx, final_kicks, o.jobs));
   r.wall_s = progress.ElapsedSeconds();
   return r;
@@ -58,7 +58,7 @@ std::string Phase1TracePath(const std::string& out) {
 void WritePhase1(const std::string& out, const Phase1Options& o, const Phase1Result& r,
                  const sim::KickContext& ctx, const std::string& command_line) {
   const std::string trace_path = Phase1TracePath(out);
-  learning::WriteFileAtomically(trace_path, learning::AnnealTraceCsv(r.search.trace));
+  core::WriteFileAtomically(trace_path, learning::AnnealTraceCsv(r.search.trace));
   nlohmann::json config = ContextConfig(ctx.Options());
   config["iterations"] = o.iterations;
   config["kicks_per_state"] = o.kicks;

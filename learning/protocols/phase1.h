@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "learning/annealing.h"
-#include "sim/kick_batch.h"
+#include "sim/kick_context.h"
 #include "sim/kick_stats.h"
 
 namespace protocols {
@@ -22,13 +22,8 @@ struct Phase1Options {
   bool progress = false;  // a progress line per iteration on stderr
 };
 
-// the seed streams of phase 1: the search's kicks, the optimum's fresh kicks (what regress
-// repeats), and the annealer's own generator
-constexpr std::uint64_t kPhase1SearchStreams = 0;
-constexpr std::uint64_t kPhase1FinalStreams = 1u << 20;
-constexpr std::uint64_t kPhase1AnnealStream = 1u << 30;
-
-// `count` kicks from the stand (radius, offset), kick k seeded by stream stream_base + k
+// `count` kicks from the stand (radius, offset), kick k seeded by core::TrialSeed(seed,
+// stream_base + k); the bases are core::kPhase1Search and core::kPhase1Final (core/seed_streams.h)
 std::vector<sim::KickScenario> Phase1Kicks(double radius_m, double offset_m, int count,
                                            std::uint64_t seed, std::uint64_t stream_base);
 

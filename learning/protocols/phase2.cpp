@@ -9,15 +9,9 @@
 #include "learning/protocols/policy_file.h"
 #include "learning/protocols/table3_points.h"
 #include "learning/protocols/table_header.h"
-#include "learning/rng.h"
+#include "core/seed_streams.h"
 
 namespace protocols {
-
-std::uint64_t Phase2KickSeed(std::uint64_t seed, std::int64_t episode, int kick) {
-  return learning::Rng::ForStream(seed ^ 0x9e3779b97f4a7c15ULL,
-                                  static_cast<std::uint64_t>(episode) * 64 + kick)
-      .NextU64();
-}
 
 nlohmann::json Phase2Config(const Phase2Options& o, const KickMdp& mdp) {
   const Stand& stand = mdp.GetStand();
@@ -57,7 +51,7 @@ Phase2Result RunPhase2(KickMdp& mdp, const Phase2Options& o) {
     if (requests.empty()) break;
     std::vector<MdpKick> kicks;
     for (const auto& r : requests)
-      kicks.push_back({r.ball_x, r.ball_y, r.angle, Phase2KickSeed(o.seed, r.episode, r.kick)});
+      kicks.push_back({r.ball_x, r.ball_y, r.angle, core::Phase2KickSeed(o.seed, r.episode, r.kick)});
     learner.ApplyOutcomes(mdp.Transitions(kicks, o.jobs));
     if (next_checkpoint > 0 && learner.EpisodesCompleted() >= next_checkpoint) {
       WriteLearnerCheckpoint(o.checkpoint, learner, MakeHeader(learning::TableKind::kCheckpoint,

@@ -28,9 +28,6 @@ struct Phase2Options {
   std::string command_line;  // recorded in the checkpoint's header
 };
 
-// the simulator seed of one kick: a function of the run seed, the episode and the kick only
-std::uint64_t Phase2KickSeed(std::uint64_t seed, std::int64_t episode, int kick);
-
 // what the policy and checkpoint headers record (a resumed run must match it exactly)
 nlohmann::json Phase2Config(const Phase2Options& options, const KickMdp& mdp);
 

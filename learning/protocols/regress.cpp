@@ -4,6 +4,7 @@
 #include <cstdio>
 
 #include "core/error.h"
+#include "core/seed_streams.h"
 #include "learning/field_grid.h"
 #include "learning/protocols/greedy_check.h"
 #include "learning/protocols/phase1.h"
@@ -37,7 +38,7 @@ void RegressPhase1(const RegressOptions& o, RegressedTable& r) {
   sim::CheckOffset(r.path + ": field payload.offset_m", offset);
   const int n = o.kicks > 0 ? o.kicks : stored_trials;
   // the streams phase 1 measured its optimum with
-  const auto kicks = Phase1Kicks(radius, offset, n, t.header.seed, kPhase1FinalStreams);
+  const auto kicks = Phase1Kicks(radius, offset, n, t.header.seed, core::kPhase1Final);
   const sim::KickStats now = sim::SummarizeKicks(sim::RunKicks(ctx, kicks, o.jobs));
   r.items = {{"kick_range_m.mean", at.Object("kick_range_m").Number("mean"), now.kick_range_m.mean, 1.0},
              {"kick_offset_m.mean", at.Object("kick_offset_m").Number("mean"), now.kick_offset_m.mean, 1.0},

@@ -9,15 +9,13 @@
 #include "core/progress.h"
 #include "learning/baseline.h"
 #include "learning/kick_actions.h"
-#include "learning/rng.h"
+#include "core/seed_streams.h"
 #include "sim/goalie.h"
 
 namespace protocols {
 namespace {
 
-std::uint64_t Seed(std::uint64_t seed, std::uint64_t a, std::uint64_t b, std::uint64_t c) {
-  return learning::Rng::ForStream(seed, (a << 40) ^ (b << 20) ^ c).NextU64();
-}
+using core::GridSeed;
 
 // many kick chains at once, one kick of every live chain per round; a chain ends on a goal, a
 // failure, or after max_kicks kicks
@@ -35,7 +33,7 @@ void RunChains(KickMdp& mdp, std::vector<Chain>& chains, const AimFn& aim, int m
     for (int i = 0; i < static_cast<int>(chains.size()); ++i) {
       if (chains[i].done) continue;
       live.push_back(i);
-      kicks.push_back({chains[i].x, chains[i].y, aim(chains[i].x, chains[i].y), Seed(seed, i, round, 7)});
+      kicks.push_back({chains[i].x, chains[i].y, aim(chains[i].x, chains[i].y), GridSeed(seed, i, round, 7)});
     }
     if (live.empty()) return;
     const auto transitions = mdp.Transitions(kicks, jobs);
@@ -51,11 +49,13 @@ void RunChains(KickMdp& mdp, std::vector<Chain>& chains, const AimFn& aim, int m
   }
 }
 
-double Rate(const std::vector<Chain>& cs) {
+int Goals(const std::vector<Chain>& cs) {
   int s = 0;
   for (const auto& c : cs) s += c.scored ? 1 : 0;
-  return cs.empty() ? 0.0 : 100.0 * s / cs.size();
+  return s;
 }
+
+double Rate(const std::vector<Chain>& cs) { return cs.empty() ? 0.0 : 100.0 * Goals(cs) / cs.size(); }
 
 // the goalie's y as the hand-coded striker perceives it at kick time: its positioning point
 double GoalieY(sim::KickContext& ctx, double bx, double by) {
@@ -74,7 +74,7 @@ int SuccessfulSets(KickMdp& mdp, int block, std::size_t pi, const Table3Options&
     std::vector<MdpKick> kicks;
     for (int a = 0; a < learning::kNumActions; ++a) {
       if (!alive[a]) continue;
-      learning::Rng rng(Seed(o.seed, pi, a, k));
+      core::Rng rng(GridSeed(o.seed, pi, a, k));
       const auto ball = mdp.StartIn(block, rng);
       angles.push_back(a);
       kicks.push_back({ball.x(), ball.y(), learning::AngleOfAction(a), rng.NextU64()});
@@ -122,7 +122,7 @@ Table3Report RunTable3(KickMdp& mdp, const learning::QTable& table, const Table3
     // the learned greedy policy and the hand-coded kick from the same random starts
     std::vector<Chain> starts;
     for (int t = 0; t < o.test_kicks; ++t) {
-      learning::Rng rng(Seed(o.seed + 1, pi, t, 0));
+      core::Rng rng(GridSeed(o.seed + 1, pi, t, 0));
       const auto ball = mdp.StartIn(e.block, rng);
       starts.push_back(Chain{ball.x(), ball.y()});
     }
@@ -131,22 +131,24 @@ Table3Report RunTable3(KickMdp& mdp, const learning::QTable& table, const Table3
       const int b = grid.BlockOf(x, y);
       return learning::AngleOfAction(b < 0 ? learning::kStraightAction : table.GreedyAction(b));
     };
-    const std::uint64_t chain_seed = Seed(o.seed + 2, pi, 0, 0);
+    const std::uint64_t chain_seed = GridSeed(o.seed + 2, pi, 0, 0);
     RunChains(mdp, learned, learned_aim, o.max_kicks, chain_seed, o.jobs);
     // the first chains again, for whoever shows them (RunChains's seeds: the same kicks)
     for (int i = 0; o.show_chain && i < std::min<int>(o.chains_to_show, starts.size()); ++i)
       o.show_chain(starts[i].x, starts[i].y, learned_aim, o.max_kicks,
-                   [&](int kick) { return Seed(chain_seed, i, kick, 7); });
+                   [&](int kick) { return GridSeed(chain_seed, i, kick, 7); });
     RunChains(mdp, handcoded, [&](double x, double y) {
       return learning::HandCodedKick(x, y, GoalieY(ctx, x, y)).angle;
     }, o.max_kicks, chain_seed, o.jobs);
     e.learned_success_rate = Rate(learned);
     e.handcoded_success_rate = Rate(handcoded);
+    e.learned_interval = core::WilsonInterval(Goals(learned), static_cast<int>(learned.size()));
+    e.handcoded_interval = core::WilsonInterval(Goals(handcoded), static_cast<int>(handcoded.size()));
     for (const auto& c : learned) e.learned_kicks_total += c.kicks;
     if (o.angle_bound_kicks > 0) {
       e.has_bound = true;
       e.bound = BestFixedAngle(mdp, e.block, o.angle_bound_kicks, o.bound_stride,
-                               Seed(o.seed + 3, pi, 0, 0), o.jobs);
+                               GridSeed(o.seed + 3, pi, 0, 0), o.jobs);
     }
     report.entries.push_back(e);
     char line[200];

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "core/stats.h"
 #include "learning/protocols/angle_bound.h"
 #include "learning/protocols/kick_mdp.h"
 #include "learning/protocols/table3_points.h"
@@ -45,6 +46,7 @@ struct Table3Entry {
   int successful_parameter_sets = 0;
   double learned_success_rate = 0;    // percent
   double handcoded_success_rate = 0;  // percent
+  core::RateInterval learned_interval, handcoded_interval;  // 95 % Wilson, as fractions
   int learned_kicks_total = 0;
   int parameter_set_kicks_total = 0;
   bool has_bound = false;

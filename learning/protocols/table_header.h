@@ -6,7 +6,7 @@
 #include <string>
 
 #include "learning/table_file.h"
-#include "sim/kick_batch.h"
+#include "sim/kick_context.h"
 
 namespace protocols {
 

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "learning/field_grid.h"
-#include "robot_models/input_error.h"
+#include "core/error.h"
 #include "tools/cli_util.h"
 #include "learning/protocols/table3_points.h"
 
@@ -16,7 +16,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string text(reinterpret_cast<const char*>(data + 1), size - 1);
   try {
     tools::ParseNumberList("--flag", text, count);
-  } catch (const robot_models::InputError&) {
+  } catch (const core::InputError&) {
   }
   if (size >= 25) {  // three raw doubles (NaN, infinities, subnormals) and a ball list
     tools::KickFlags flags;
@@ -26,13 +26,13 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     flags.ball = std::string(reinterpret_cast<const char*>(data + 25), size - 25);
     try {
       tools::CheckKickFlags(flags);
-    } catch (const robot_models::InputError&) {
+    } catch (const core::InputError&) {
     }
   }
   try {
     const learning::FieldGrid grid;
     protocols::ParseBlocks(text, grid);
-  } catch (const robot_models::InputError&) {
+  } catch (const core::InputError&) {
   }
   return 0;
 }

@@ -3,7 +3,7 @@
 #include <cstdint>
 #include <string>
 
-#include "robot_models/input_error.h"
+#include "core/error.h"
 #include "robot_models/robot_model.h"
 #include "sim/skill.h"
 
@@ -14,7 +14,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     const sim::Skill skill = sim::ParseSkill(text, "fuzz.skl", model);
     sim::SkillPlayer player(sim::Mirror(skill));
     player.At(player.TotalCycles());
-  } catch (const robot_models::InputError&) {
+  } catch (const core::InputError&) {
   }
   return 0;
 }

@@ -8,17 +8,17 @@
 #include <cstdint>
 #include <string>
 
-#include "learning/fingerprint.h"
+#include "core/fingerprint.h"
 #include "learning/q_table.h"
 #include "learning/table_file.h"
-#include "robot_models/input_error.h"
+#include "core/error.h"
 #include "tests/fuzz/fuzz_util.h"
 #include "learning/protocols/policy_file.h"
 #include "learning/protocols/stand.h"
 
 namespace {
 
-using robot_models::InputError;
+using core::InputError;
 
 template <typename F>
 void Try(F&& f) {
@@ -49,14 +49,14 @@ void OneReader(const std::string& path, int reader) {
 void Sidecar(std::string bytes) {
   constexpr std::size_t kBytes = 16 + 12 * 2 * 3 + 8;
   bytes.resize(kBytes, '\0');
-  const std::uint64_t sum = learning::Fnv1a64(std::string_view(bytes).substr(0, kBytes - 8));
+  const std::uint64_t sum = core::Fnv1a64(std::string_view(bytes).substr(0, kBytes - 8));
   for (int i = 0; i < 8; ++i) bytes[kBytes - 8 + i] = static_cast<char>((sum >> (8 * i)) & 0xff);
   kicklab_fuzz::WriteScratch("s.qtab", bytes);
   const std::string json =
       "{\"format\":\"kicklab-table\",\"format_version\":1,\"kind\":\"policy\",\"program_version\":\"0\","
       "\"created_by\":{\"command_line\":\"\",\"seed\":1,\"config\":{}},\"physics_fingerprint\":"
       "\"0123456789abcdef\",\"payload\":{\"q_table\":{\"file\":\"s.qtab\",\"bytes\":" +
-      std::to_string(kBytes) + ",\"checksum\":\"" + learning::HexU64(sum) +
+      std::to_string(kBytes) + ",\"checksum\":\"" + core::HexU64(sum) +
       "\",\"num_states\":2,\"num_actions\":3}}}";
   const std::string path = kicklab_fuzz::WriteScratch("s.json", json);
   Try([&] { learning::ReadQTableFile(path, 2, 3); });

@@ -3,7 +3,7 @@
 // of meshes/fuzz.obj, which the URDF may name. Bad input must be an InputError, nothing else.
 #include <cstdint>
 
-#include "robot_models/input_error.h"
+#include "core/error.h"
 #include "robot_models/robot_model.h"
 #include "tests/fuzz/fuzz_util.h"
 
@@ -15,7 +15,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string path = kicklab_fuzz::WriteScratch("robot.urdf", urdf);
   try {
     robot_models::LoadRobotModel(path);
-  } catch (const robot_models::InputError&) {
+  } catch (const core::InputError&) {
   }
   return 0;
 }

@@ -6,7 +6,7 @@
 
 #include <gtest/gtest.h>
 
-#include "robot_models/input_error.h"
+#include "core/error.h"
 
 namespace learning {
 namespace {
@@ -28,7 +28,7 @@ TEST(AnnealingTest, FindsBumpMaximumForSeveralSeeds) {
   AnnealConfig c;
   c.iterations = 300;
   for (std::uint64_t seed : {1, 2, 3, 4, 5}) {
-    Rng rng(seed);
+    core::Rng rng(seed);
     const AnnealResult r = Anneal(c, [](const Eigen::Vector2d& x, int) { return Bump(x); }, rng);
     EXPECT_NEAR(r.best[0], 0.2, 0.01) << "seed " << seed;
     EXPECT_NEAR(r.best[1], 0.08, 0.003) << "seed " << seed;
@@ -41,7 +41,7 @@ TEST(AnnealingTest, FindsBumpMaximumForSeveralSeeds) {
 TEST(AnnealingTest, DefaultBudgetImprovesOnStart) {
   AnnealConfig c;  // 60 moves like a phase-1 run
   c.start = Eigen::Vector2d(0.29, 0.06);
-  Rng rng(8);
+  core::Rng rng(8);
   const AnnealResult r = Anneal(c, [](const Eigen::Vector2d& x, int) { return Bump(x); }, rng);
   EXPECT_GT(r.best_fitness, Bump(*c.start) + 100.0);
   EXPECT_GT(r.best_fitness, 590.0);
@@ -58,7 +58,7 @@ TEST(AnnealingTest, EscapesLocalTrap) {
   c.final_temperature = 0.2;
   int found = 0;
   for (std::uint64_t seed = 1; seed <= 8; ++seed) {
-    Rng rng(seed);
+    core::Rng rng(seed);
     const AnnealResult r = Anneal(c, [](const Eigen::Vector2d& x, int) { return Trap(x); }, rng);
     if ((r.best - Eigen::Vector2d(0.8, 0.75)).norm() < 0.05) ++found;
   }
@@ -70,7 +70,7 @@ TEST(AnnealingTest, StaysInBoundsAndTraceIsConsistent) {
   c.iterations = 200;
   c.initial_step_fraction = 1.0;  // long steps exercise the reflection
   c.final_step_fraction = 0.5;
-  Rng rng(21);
+  core::Rng rng(21);
   int calls = 0;
   int seen_rows = 0;
   const AnnealResult r = Anneal(
@@ -113,7 +113,7 @@ TEST(AnnealingTest, StaysInBoundsAndTraceIsConsistent) {
 TEST(AnnealingTest, DeterministicForSeed) {
   AnnealConfig c;
   auto f = [](const Eigen::Vector2d& x, int) { return Bump(x); };
-  Rng a(77), b(77), d(78);
+  core::Rng a(77), b(77), d(78);
   const std::string ta = AnnealTraceCsv(Anneal(c, f, a).trace);
   EXPECT_EQ(ta, AnnealTraceCsv(Anneal(c, f, b).trace));
   EXPECT_NE(ta, AnnealTraceCsv(Anneal(c, f, d).trace));
@@ -122,7 +122,7 @@ TEST(AnnealingTest, DeterministicForSeed) {
 TEST(AnnealingTest, NonFiniteCandidateNeverAccepted) {
   AnnealConfig c;
   c.iterations = 50;
-  Rng rng(4);
+  core::Rng rng(4);
   const AnnealResult r = Anneal(
       c,
       [](const Eigen::Vector2d& x, int it) {
@@ -135,7 +135,7 @@ TEST(AnnealingTest, NonFiniteCandidateNeverAccepted) {
     }
     EXPECT_TRUE(std::isfinite(row.best_fitness));
   }
-  Rng rng2(4);
+  core::Rng rng2(4);
   EXPECT_THROW(
       Anneal(c, [](const Eigen::Vector2d&, int) { return std::nan(""); }, rng2), std::runtime_error);
 }
@@ -156,7 +156,7 @@ TEST(AnnealingTest, RejectsBadConfig) {
     return c;
   };
   const double nan = std::numeric_limits<double>::quiet_NaN();
-  using robot_models::InputError;
+  using core::InputError;
   EXPECT_THROW(ValidateAnnealConfig(bad([&](AnnealConfig& c) { c.lower[0] = nan; })), InputError);
   EXPECT_THROW(ValidateAnnealConfig(bad([](AnnealConfig& c) { c.lower[1] = 0.2; })), InputError);
   EXPECT_THROW(ValidateAnnealConfig(bad([](AnnealConfig& c) { c.upper[0] = 0.1; })), InputError);
@@ -171,7 +171,7 @@ TEST(AnnealingTest, RejectsBadConfig) {
   EXPECT_THROW(ValidateAnnealConfig(bad([&](AnnealConfig& c) { c.start = Eigen::Vector2d(0.2, nan); })),
                InputError);
   EXPECT_NO_THROW(ValidateAnnealConfig(AnnealConfig{}));
-  Rng rng(1);
+  core::Rng rng(1);
   EXPECT_THROW(Anneal(bad([](AnnealConfig& c) { c.iterations = 0; }),
                       [](const Eigen::Vector2d&, int) { return 0.0; }, rng),
                InputError);
@@ -180,7 +180,7 @@ TEST(AnnealingTest, RejectsBadConfig) {
 TEST(AnnealingTest, CsvFormat) {
   AnnealConfig c;
   c.iterations = 3;
-  Rng rng(2);
+  core::Rng rng(2);
   const AnnealResult r = Anneal(c, [](const Eigen::Vector2d& x, int) { return Bump(x); }, rng);
   const std::string csv = AnnealTraceCsv(r.trace);
   std::istringstream in(csv);

@@ -5,7 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "learning/kick_actions.h"
-#include "robot_models/input_error.h"
+#include "core/error.h"
 
 namespace learning {
 namespace {
@@ -50,7 +50,7 @@ TEST(BaselineTest, GoalieHalfWidthAndClipping) {
 }
 
 TEST(BaselineTest, RejectsBadInput) {
-  using robot_models::InputError;
+  using core::InputError;
   EXPECT_THROW(HandCodedKick(15.0, 0.0, 0.0), InputError);
   EXPECT_THROW(HandCodedKick(std::nan(""), 0.0, 0.0), InputError);
   BaselineConfig c;

@@ -5,7 +5,7 @@
 
 #include <gtest/gtest.h>
 
-#include "robot_models/input_error.h"
+#include "core/error.h"
 
 namespace learning {
 namespace {
@@ -29,7 +29,7 @@ TEST(FieldGridTest, PaperGridSizes) {
 
 TEST(FieldGridTest, RoundTripEveryBlock) {
   const FieldGrid g;
-  Rng rng(1);
+  core::Rng rng(1);
   for (int block = 0; block < g.NumBlocks(); ++block) {
     const BlockRowCol rc = g.RowCol(block);
     ASSERT_EQ(g.BlockAt(rc.row, rc.col), block);
@@ -109,7 +109,7 @@ TEST(FieldGridTest, SmallGridAndValidation) {
   EXPECT_EQ(g.BlockOf(-1.5, -0.5), 0);
   EXPECT_EQ(g.BlockOf(1.5, 0.5), 7);
   EXPECT_EQ(g.Centre(5), Eigen::Vector2d(-0.5, 0.5));
-  using robot_models::InputError;
+  using core::InputError;
   EXPECT_THROW(FieldGrid(0, 30), InputError);
   EXPECT_THROW(FieldGrid(60, -1), InputError);
   EXPECT_THROW(FieldGrid(60, 30, 0.0, 20.0), InputError);

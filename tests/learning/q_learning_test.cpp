@@ -9,7 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "learning/kick_actions.h"
-#include "robot_models/input_error.h"
+#include "core/error.h"
 
 namespace learning {
 namespace {
@@ -54,7 +54,7 @@ struct Corridor {
 struct Noisy {
   FieldGrid grid{2, 1, 2.0, 1.0};
   KickOutcomeLite operator()(const KickRequest& r) const {
-    Rng rng = Rng::ForStream(777, static_cast<std::uint64_t>(r.episode) * 64 + r.kick);
+    core::Rng rng = core::Rng::ForStream(777, static_cast<std::uint64_t>(r.episode) * 64 + r.kick);
     KickOutcomeLite o;
     if (r.action != kStraightAction) {
       o.terminal = KickTerminal::kFail;
@@ -156,7 +156,7 @@ TEST(QLearnerTest, StartMouthQIsOptimisticOnlyInsideTheMouthOfStartBlocks) {
   EXPECT_EQ(q.Value(grid.GoalState(), kStraightAction), 0.0);
   QLearnerConfig bad = c;
   bad.start_mouth_q = std::nan("");
-  EXPECT_THROW(ValidateQLearnerConfig(bad), robot_models::InputError);
+  EXPECT_THROW(ValidateQLearnerConfig(bad), core::InputError);
 }
 
 TEST(QLearnerTest, OneRoundNeverProposesTheSameGreedyActionTwiceInAState) {
@@ -193,7 +193,7 @@ TEST(QTableTest, GreedyActionExceptSkipsAndFallsBack) {
 TEST(EpsilonGreedyTest, Frequencies) {
   QTable q(1, kNumActions, 0.0);
   q.SetValue(0, 42, 1.0);
-  Rng rng(2024);
+  core::Rng rng(2024);
   const int n = 200000;
   const double eps = 0.2;
   std::vector<int> count(kNumActions, 0);
@@ -206,7 +206,7 @@ TEST(EpsilonGreedyTest, Frequencies) {
     if (a == 42) continue;
     EXPECT_NEAR(count[a], each, 6.0 * std::sqrt(each)) << a;
   }
-  Rng r2(1);
+  core::Rng r2(1);
   for (int i = 0; i < 1000; ++i) ASSERT_EQ(EpsilonGreedy(q, 0, 0.0, r2), 42);
   QTable flat(1, kNumActions, 0.0);
   for (int i = 0; i < 1000; ++i) ASSERT_EQ(EpsilonGreedy(flat, 0, 0.0, r2), kStraightAction);
@@ -368,7 +368,7 @@ TEST(QLearnerTest, CorruptStateIsRejected) {
   Noisy env;
   QLearner l(QLearnerConfig{}, env.grid, {0}, 1);
   l.Train(std::cref(env), 20);
-  using robot_models::InputError;
+  using core::InputError;
   QLearnerState s = l.State();
   s.q.pop_back();
   EXPECT_THROW(QLearner::FromState(s), InputError);
@@ -497,7 +497,7 @@ TEST(QLearnerTest, CountersEpisodeLimitAndRecentRate) {
 
 TEST(QLearnerTest, RejectsMisuse) {
   const FieldGrid grid(4, 2, 4.0, 2.0);
-  using robot_models::InputError;
+  using core::InputError;
   QLearnerConfig bad;
   bad.epsilon = -0.1;
   EXPECT_THROW(QLearner(bad, grid, {0}, 1), InputError);

@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "robot_models/input_error.h"
+#include "core/error.h"
 
 namespace learning {
 namespace {
@@ -25,8 +25,8 @@ TEST(QTableTest, ConstructAndAccess) {
   EXPECT_EQ(t.GreedyAction(1), 10);
   EXPECT_EQ(t.MaxValue(1), 4.0);
   EXPECT_THROW(t.GreedyAction(3), std::out_of_range);
-  EXPECT_THROW(QTable(0, 361, 0.0), robot_models::InputError);
-  EXPECT_THROW(QTable(1, 361, std::nan("")), robot_models::InputError);
+  EXPECT_THROW(QTable(0, 361, 0.0), core::InputError);
+  EXPECT_THROW(QTable(1, 361, std::nan("")), core::InputError);
 }
 
 TEST(QTableTest, GreedyTieBreakTowardMiddleThenLower) {
@@ -51,10 +51,10 @@ TEST(QTableTest, FromData) {
   EXPECT_EQ(u.Values(), t.Values());
   EXPECT_EQ(u.VisitCounts(), t.VisitCounts());
   EXPECT_EQ(u.GreedyAction(1), 2);
-  EXPECT_THROW(QTable::FromData(2, 3, {1.0}, t.VisitCounts()), robot_models::InputError);
+  EXPECT_THROW(QTable::FromData(2, 3, {1.0}, t.VisitCounts()), core::InputError);
   std::vector<double> bad = t.Values();
   bad[0] = std::nan("");
-  EXPECT_THROW(QTable::FromData(2, 3, bad, t.VisitCounts()), robot_models::InputError);
+  EXPECT_THROW(QTable::FromData(2, 3, bad, t.VisitCounts()), core::InputError);
 }
 
 }  // namespace

@@ -4,7 +4,7 @@
 
 #include <gtest/gtest.h>
 
-#include "robot_models/input_error.h"
+#include "core/error.h"
 
 namespace learning {
 namespace {
@@ -22,8 +22,8 @@ TEST(RewardTest, PaperEquation4) {
 
 TEST(RewardTest, Validation) {
   EXPECT_NO_THROW(ValidateRewardSpec(RewardSpec{}));
-  EXPECT_THROW(ValidateRewardSpec(RewardSpec{std::nan(""), 10.0}), robot_models::InputError);
-  EXPECT_THROW(ValidateRewardSpec(RewardSpec{100.0, INFINITY}), robot_models::InputError);
+  EXPECT_THROW(ValidateRewardSpec(RewardSpec{std::nan(""), 10.0}), core::InputError);
+  EXPECT_THROW(ValidateRewardSpec(RewardSpec{100.0, INFINITY}), core::InputError);
 }
 
 }  // namespace

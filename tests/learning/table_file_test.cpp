@@ -12,16 +12,16 @@
 #include <string>
 #include <vector>
 
-#include "learning/atomic_file.h"
-#include "learning/fingerprint.h"
-#include "robot_models/input_error.h"
+#include "core/atomic_file.h"
+#include "core/fingerprint.h"
+#include "core/error.h"
 
 namespace learning {
 namespace {
 
 namespace fs = std::filesystem;
 using nlohmann::json;
-using robot_models::InputError;
+using core::InputError;
 
 // tricky doubles: each must come back with the same bits
 const std::vector<double> kTricky = {0.1, -0.0, 1e-300, 4.9406564584124654e-324, 1.7976931348623157e308,
@@ -93,25 +93,25 @@ class TableFileTest : public ::testing::Test {
   // rewrite a JSON file after changing it
   template <typename F>
   void EditJson(const std::string& path, F&& edit) {
-    json doc = json::parse(ReadFile(path));
+    json doc = json::parse(core::ReadFile(path));
     edit(doc);
-    WriteFileAtomically(path, doc.dump(2));
+    core::WriteFileAtomically(path, doc.dump(2));
   }
 
   std::string SidecarOf(const std::string& json_path) {
-    return Path(json::parse(ReadFile(json_path))["payload"]["q_table"]["file"].get<std::string>());
+    return Path(json::parse(core::ReadFile(json_path))["payload"]["q_table"]["file"].get<std::string>());
   }
 
   // change sidecar bytes, then make its checksums consistent again, so only the change is wrong
   template <typename F>
   void PatchSidecarKeepingChecksums(const std::string& json_path, F&& patch) {
     const std::string sidecar = SidecarOf(json_path);
-    std::string bytes = ReadFile(sidecar);
+    std::string bytes = core::ReadFile(sidecar);
     patch(bytes);
-    const std::uint64_t sum = Fnv1a64(std::string_view(bytes).substr(0, bytes.size() - 8));
+    const std::uint64_t sum = core::Fnv1a64(std::string_view(bytes).substr(0, bytes.size() - 8));
     for (int i = 0; i < 8; ++i) bytes[bytes.size() - 8 + i] = static_cast<char>((sum >> (8 * i)) & 0xff);
-    WriteFileAtomically(sidecar, bytes);
-    EditJson(json_path, [&](json& doc) { doc["payload"]["q_table"]["checksum"] = HexU64(sum); });
+    core::WriteFileAtomically(sidecar, bytes);
+    EditJson(json_path, [&](json& doc) { doc["payload"]["q_table"]["checksum"] = core::HexU64(sum); });
   }
 
   std::vector<std::string> Sidecars() const {
@@ -154,8 +154,8 @@ TEST_F(TableFileTest, EveryKindRoundTripsBitIdentically) {
 TEST_F(TableFileTest, OutputIsDeterministicSortedJson) {
   WriteTable(Path("a.json"), MakeHeader(TableKind::kReport), TrickyPayload());
   WriteTable(Path("b.json"), MakeHeader(TableKind::kReport), TrickyPayload());
-  const std::string text = ReadFile(Path("a.json"));
-  EXPECT_EQ(text, ReadFile(Path("b.json")));
+  const std::string text = core::ReadFile(Path("a.json"));
+  EXPECT_EQ(text, core::ReadFile(Path("b.json")));
   EXPECT_EQ(text.back(), '\n');
   EXPECT_LT(text.find("\"created_by\""), text.find("\"format\""));
   EXPECT_LT(text.find("\"format\""), text.find("\"payload\""));
@@ -180,11 +180,11 @@ TEST_F(TableFileTest, MissingFileNamesPath) {
 TEST_F(TableFileTest, TruncatedFileReportsParsePosition) {
   const std::string path = Path("t.json");
   WriteTable(path, MakeHeader(TableKind::kPhase1), TrickyPayload());
-  const std::string text = ReadFile(path);
-  WriteFileAtomically(path, text.substr(0, text.size() / 2));
+  const std::string text = core::ReadFile(path);
+  core::WriteFileAtomically(path, text.substr(0, text.size() / 2));
   EXPECT_TRUE(Says(ErrorOf([&] { ReadTable(path, TableKind::kPhase1); }),
                    {path, "not valid JSON", "at byte", "line"}));
-  WriteFileAtomically(path, "");
+  core::WriteFileAtomically(path, "");
   EXPECT_TRUE(Says(ErrorOf([&] { ReadTable(path, TableKind::kPhase1); }), {path, "not valid JSON"}));
 }
 
@@ -229,9 +229,9 @@ TEST_F(TableFileTest, HeaderErrorsNameFileAndField) {
 TEST_F(TableFileTest, DuplicateKeysAreRejected) {
   const std::string path = Path("t.json");
   WriteTable(path, MakeHeader(TableKind::kPhase1), TrickyPayload());
-  std::string text = ReadFile(path);
+  std::string text = core::ReadFile(path);
   text.replace(text.find("\"seed\""), 6, "\"seed\": 1, \"seed\"");
-  WriteFileAtomically(path, text);
+  core::WriteFileAtomically(path, text);
   EXPECT_TRUE(Says(ErrorOf([&] { ReadTable(path, TableKind::kPhase1); }), {path, "duplicate key \"seed\""}));
 }
 
@@ -279,7 +279,7 @@ TEST_F(TableFileTest, QTableRoundTripsWithSidecar) {
   EXPECT_EQ(read.payload, extra);
   EXPECT_EQ(read.header.physics_fingerprint, "0123456789abcdef");
 
-  const json record = json::parse(ReadFile(path))["payload"]["q_table"];
+  const json record = json::parse(core::ReadFile(path))["payload"]["q_table"];
   const std::string name = record["file"];
   EXPECT_EQ(name, "policy." + record["checksum"].get<std::string>() + ".qtab");
   EXPECT_EQ(record["bytes"], 16 + 12 * 12 + 8);
@@ -292,7 +292,7 @@ TEST_F(TableFileTest, SidecarLayoutIsAsDocumented) {
   const std::string path = Path("policy.json");
   const QTable table = SmallTable();
   WriteQTableFile(path, MakeHeader(TableKind::kPolicy), json::object(), table);
-  const std::string b = ReadFile(SidecarOf(path));
+  const std::string b = core::ReadFile(SidecarOf(path));
   ASSERT_EQ(b.size(), 168u);
   auto u = [&](std::size_t at, int n) {
     std::uint64_t v = 0;
@@ -305,7 +305,7 @@ TEST_F(TableFileTest, SidecarLayoutIsAsDocumented) {
   EXPECT_EQ(u(16, 8), std::bit_cast<std::uint64_t>(table.Value(0, 0)));
   EXPECT_EQ(u(16 + 8 * 6, 8), std::bit_cast<std::uint64_t>(table.Value(1, 2)));  // state-major
   EXPECT_EQ(u(16 + 96 + 4 * 7, 4), table.Visits(1, 3));
-  EXPECT_EQ(u(160, 8), Fnv1a64(std::string_view(b).substr(0, 160)));
+  EXPECT_EQ(u(160, 8), core::Fnv1a64(std::string_view(b).substr(0, 160)));
 }
 
 TEST_F(TableFileTest, RewriteReplacesSidecarAndKeepsJsonConsistent) {
@@ -337,9 +337,9 @@ TEST_F(TableFileTest, SidecarChecksumMismatchIsRejected) {
   const std::string path = Path("policy.json");
   WriteQTableFile(path, MakeHeader(TableKind::kPolicy), json::object(), SmallTable());
   const std::string sidecar = SidecarOf(path);
-  std::string bytes = ReadFile(sidecar);
+  std::string bytes = core::ReadFile(sidecar);
   bytes[40] ^= 0x01;  // one bit of a Q value
-  WriteFileAtomically(sidecar, bytes);
+  core::WriteFileAtomically(sidecar, bytes);
   EXPECT_TRUE(Says(ErrorOf([&] { ReadQTableFile(path, 3, 4); }), {sidecar, "checksum mismatch", "corrupt"}));
 }
 
@@ -355,8 +355,8 @@ TEST_F(TableFileTest, MissingOrTruncatedSidecarIsRejected) {
   const std::string path = Path("policy.json");
   WriteQTableFile(path, MakeHeader(TableKind::kPolicy), json::object(), SmallTable());
   const std::string sidecar = SidecarOf(path);
-  const std::string bytes = ReadFile(sidecar);
-  WriteFileAtomically(sidecar, bytes.substr(0, bytes.size() / 2));
+  const std::string bytes = core::ReadFile(sidecar);
+  core::WriteFileAtomically(sidecar, bytes.substr(0, bytes.size() / 2));
   EXPECT_TRUE(Says(ErrorOf([&] { ReadQTableFile(path, 3, 4); }), {sidecar, "84 bytes", "records 168", "truncated"}));
   fs::remove(sidecar);
   EXPECT_TRUE(Says(ErrorOf([&] { ReadQTableFile(path, 3, 4); }),
@@ -486,10 +486,10 @@ namespace {
 TEST_F(TableFileTest, DeeplyNestedJsonIsRefusedNotAStackOverflow) {
   const std::string path = Path("deep.json");
   WriteTable(path, MakeHeader(TableKind::kPhase1), TrickyPayload());
-  std::string text = ReadFile(path);
+  std::string text = core::ReadFile(path);
   const std::string deep = std::string(150000, '[') + std::string(150000, ']');
   text.replace(text.find("\"kick stand\""), 12, deep);
-  WriteFileAtomically(path, text);
+  core::WriteFileAtomically(path, text);
   for (TableKind kind : {TableKind::kPhase1, TableKind::kReport}) {
     EXPECT_TRUE(Says(ErrorOf([&] { ReadTable(path, kind); }), {path, "nested deeper than 64 levels"}));
   }
@@ -497,12 +497,12 @@ TEST_F(TableFileTest, DeeplyNestedJsonIsRefusedNotAStackOverflow) {
   EXPECT_TRUE(Says(ErrorOf([&] { ReadQTableFile(path, 3, 4); }), {path, "nested deeper than 64 levels"}));
   EXPECT_TRUE(Says(ErrorOf([&] { ReadCheckpoint(path, 3, 4); }), {path, "nested deeper than 64 levels"}));
   // objects count too; 60 levels (a deep but legal payload) still read
-  text = ReadFile(path);
+  text = core::ReadFile(path);
   std::string objects;
   for (int i = 0; i < 100; ++i) objects += "{\"a\":";
   objects += "1" + std::string(100, '}');
   text.replace(text.find(deep), deep.size(), objects);
-  WriteFileAtomically(path, text);
+  core::WriteFileAtomically(path, text);
   EXPECT_TRUE(Says(ErrorOf([&] { ReadTable(path, TableKind::kPhase1); }), {"nested deeper than 64 levels"}));
   json legal = 1;
   for (int i = 0; i < 60; ++i) legal = json::array({legal});

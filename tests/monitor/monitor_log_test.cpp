@@ -12,10 +12,10 @@
 #include <sstream>
 #include <unistd.h>
 
-#include "learning/atomic_file.h"
+#include "core/atomic_file.h"
 #include "monitor/episode_log.h"
-#include "robot_models/input_error.h"
-#include "sim/kick_batch.h"
+#include "core/error.h"
+#include "sim/kick_context.h"
 #include "sim/kick_trace.h"
 #include "sim/scenarios.h"
 #include "tests/monitor/monitor_log_reader.h"
@@ -463,7 +463,7 @@ TEST(MonitorLog, StrideMustBeAWholeNumberOfCycles) {
     try {
       monitor::LogStride("--log-step", bad, 0.02);
       ADD_FAILURE() << bad;
-    } catch (const robot_models::InputError& e) {
+    } catch (const core::InputError& e) {
       EXPECT_NE(std::string(e.what()).find("--log-step"), std::string::npos);
       EXPECT_NE(std::string(e.what()).find("multiple of the 0.02 s cycle"), std::string::npos);
     }
@@ -477,16 +477,16 @@ TEST(MonitorLog, GzipWhenTheNameEndsSoAndReadsBack) {
   const std::string gz = (dir / "kick.log.gz").string(), plain = (dir / "kick.log").string();
   monitor::WriteMonitorLog(gz, text);
   monitor::WriteMonitorLog(plain, text);
-  const std::string gz_bytes = learning::ReadFile(gz);
+  const std::string gz_bytes = core::ReadFile(gz);
   ASSERT_GE(gz_bytes.size(), 2u);
   EXPECT_EQ(static_cast<unsigned char>(gz_bytes[0]), 0x1f);
   EXPECT_EQ(static_cast<unsigned char>(gz_bytes[1]), 0x8b);
   EXPECT_LT(gz_bytes.size(), text.size() / 4);
-  EXPECT_EQ(learning::ReadFile(plain), text);
+  EXPECT_EQ(core::ReadFile(plain), text);
   EXPECT_EQ(monitor::ReadMonitorLog(gz), text);
   // the same text gives the same bytes (no time stamp in the gzip header)
   monitor::WriteMonitorLog(gz, text);
-  EXPECT_EQ(learning::ReadFile(gz), gz_bytes);
+  EXPECT_EQ(core::ReadFile(gz), gz_bytes);
   std::filesystem::remove_all(dir);
 }
 

@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "robot_models/input_error.h"
+#include "core/error.h"
 
 namespace render {
 namespace {
@@ -13,7 +13,7 @@ TEST(CameraTest, UnknownNameListsValidNames) {
   try {
     MakeCamera("sideways", Eigen::Vector3d::Zero(), 0);
     FAIL() << "expected InputError";
-  } catch (const robot_models::InputError& e) {
+  } catch (const core::InputError& e) {
     const std::string msg = e.what();
     EXPECT_NE(msg.find("sideways"), std::string::npos) << msg;
     for (const std::string& name : CameraNames()) EXPECT_NE(msg.find(name), std::string::npos) << msg;
@@ -67,13 +67,13 @@ TEST(CameraTest, SideViewShowsKickGoingRight) {
 }
 
 TEST(CameraTest, BadZoomBoxAndCameraAreInputErrors) {
-  EXPECT_THROW(MakeCamera("top", Eigen::Vector3d::Zero(), 0, ZoomBox{1, 1, 0, 1}), robot_models::InputError);
+  EXPECT_THROW(MakeCamera("top", Eigen::Vector3d::Zero(), 0, ZoomBox{1, 1, 0, 1}), core::InputError);
   Camera c = MakeCamera("side", Eigen::Vector3d::Zero(), 0);
   c.target = c.eye;
-  EXPECT_THROW(CheckCamera(c), robot_models::InputError);
+  EXPECT_THROW(CheckCamera(c), core::InputError);
   c = MakeCamera("side", Eigen::Vector3d::Zero(), 0);
   c.fov_y_rad = 0;
-  EXPECT_THROW(CheckCamera(c), robot_models::InputError);
+  EXPECT_THROW(CheckCamera(c), core::InputError);
 }
 
 }  // namespace

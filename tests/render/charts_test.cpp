@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "render/font.h"
-#include "robot_models/input_error.h"
+#include "core/error.h"
 
 namespace render {
 namespace {
@@ -91,10 +91,10 @@ TEST(ChartsTest, PolicyMapArrowPointsAlongAngle) {
 
 TEST(ChartsTest, PolicyMapRejectsBadBlocks) {
   const sim::FieldSpec f;
-  EXPECT_THROW(RenderPolicyMap({{1, 1, 0, 1, 0, 0.5, true}}, f, "", "", 320, 240), robot_models::InputError);
-  EXPECT_THROW(RenderPolicyMap({{0, 1, 0, 1, 0, 1.5, true}}, f, "", "", 320, 240), robot_models::InputError);
-  EXPECT_THROW(RenderPolicyMap({{0, 1, 0, 1, NAN, 0.5, true}}, f, "", "", 320, 240), robot_models::InputError);
-  EXPECT_THROW(RenderPolicyMap({}, f, "", "", 100, 50), robot_models::InputError);
+  EXPECT_THROW(RenderPolicyMap({{1, 1, 0, 1, 0, 0.5, true}}, f, "", "", 320, 240), core::InputError);
+  EXPECT_THROW(RenderPolicyMap({{0, 1, 0, 1, 0, 1.5, true}}, f, "", "", 320, 240), core::InputError);
+  EXPECT_THROW(RenderPolicyMap({{0, 1, 0, 1, NAN, 0.5, true}}, f, "", "", 320, 240), core::InputError);
+  EXPECT_THROW(RenderPolicyMap({}, f, "", "", 100, 50), core::InputError);
   EXPECT_NO_THROW(RenderPolicyMap({}, f, "empty", "", 160, 120));
 }
 
@@ -190,9 +190,9 @@ TEST(ChartsTest, Phase1MapShadesByFitnessAndMarksBest) {
 }
 
 TEST(ChartsTest, Phase1MapRejectsBadInput) {
-  EXPECT_THROW(RenderPhase1Map({{0.5, 0.08, 1, true, false}}, Phase1Bounds{}, 320, 240), robot_models::InputError);
-  EXPECT_THROW(RenderPhase1Map({{0.2, 0.08, NAN, true, false}}, Phase1Bounds{}, 320, 240), robot_models::InputError);
-  EXPECT_THROW(RenderPhase1Map({}, Phase1Bounds{0.3, 0.1, 0.05, 0.11}, 320, 240), robot_models::InputError);
+  EXPECT_THROW(RenderPhase1Map({{0.5, 0.08, 1, true, false}}, Phase1Bounds{}, 320, 240), core::InputError);
+  EXPECT_THROW(RenderPhase1Map({{0.2, 0.08, NAN, true, false}}, Phase1Bounds{}, 320, 240), core::InputError);
+  EXPECT_THROW(RenderPhase1Map({}, Phase1Bounds{0.3, 0.1, 0.05, 0.11}, 320, 240), core::InputError);
   EXPECT_NO_THROW(RenderPhase1Map({}, Phase1Bounds{}, 160, 120));
 }
 

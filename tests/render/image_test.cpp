@@ -8,9 +8,9 @@
 #include <iterator>
 #include <string>
 
-#include "learning/atomic_file.h"
+#include "core/atomic_file.h"
 #include "render/font.h"
-#include "robot_models/input_error.h"
+#include "core/error.h"
 
 namespace render {
 namespace {
@@ -80,7 +80,7 @@ TEST(PngTest, MissingFolderIsInputErrorNamingPath) {
   try {
     WritePng(path, Gradient(4, 4));
     FAIL() << "expected InputError";
-  } catch (const robot_models::InputError& e) {
+  } catch (const core::InputError& e) {
     EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
   }
   EXPECT_FALSE(fs::exists(path));
@@ -92,7 +92,7 @@ TEST(PngTest, FailedRenameLeavesNoFile) {
   const fs::path dir = TempDir("rename");
   const fs::path target = dir / "is_a_folder.png";
   fs::create_directories(target / "inside");
-  EXPECT_THROW(WritePng(target.string(), Gradient(4, 4)), robot_models::InputError);
+  EXPECT_THROW(WritePng(target.string(), Gradient(4, 4)), core::InputError);
   int entries = 0;
   for (const auto& e : fs::directory_iterator(dir)) {
     ++entries;
@@ -106,9 +106,9 @@ TEST(PngTest, WritesNothingWhileFileWritesAreDisabled) {
   // under mpirun only the output rank writes: the same gate as the table files
   const fs::path dir = TempDir("gate");
   const std::string path = (dir / "rank1.png").string();
-  learning::SetFileWritesEnabled(false);
+  core::SetFileWritesEnabled(false);
   WritePng(path, Gradient(4, 4));
-  learning::SetFileWritesEnabled(true);
+  core::SetFileWritesEnabled(true);
   EXPECT_TRUE(fs::is_empty(dir)) << "a disabled write left a file in " << dir;
   WritePng(path, Gradient(4, 4));
   EXPECT_EQ(ReadFile(path), EncodePng(Gradient(4, 4)));
@@ -119,9 +119,9 @@ TEST(PngTest, BadImageIsInputError) {
   Image bad;
   bad.w = 3, bad.h = 3;
   bad.rgba.resize(5);
-  EXPECT_THROW(EncodePng(bad), robot_models::InputError);
-  EXPECT_THROW(Image(0, 5), robot_models::InputError);
-  EXPECT_THROW(WritePng("", Gradient(2, 2)), robot_models::InputError);
+  EXPECT_THROW(EncodePng(bad), core::InputError);
+  EXPECT_THROW(Image(0, 5), core::InputError);
+  EXPECT_THROW(WritePng("", Gradient(2, 2)), core::InputError);
 }
 
 int CountInk(const Image& im) {

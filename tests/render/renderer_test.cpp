@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "robot_models/input_error.h"
+#include "core/error.h"
 
 namespace render {
 namespace {
@@ -221,25 +221,25 @@ TEST(RendererTest, RobotIsDrawnWithTint) {
 
 TEST(RendererTest, BadInputIsInputError) {
   Scene s;
-  EXPECT_THROW(AddRobot(s, TwoBodyRobot(), {Eigen::Isometry3d::Identity()}, {1, 1, 1, 1}), robot_models::InputError);
+  EXPECT_THROW(AddRobot(s, TwoBodyRobot(), {Eigen::Isometry3d::Identity()}, {1, 1, 1, 1}), core::InputError);
   robot_models::RobotModel no_mesh = TwoBodyRobot();
   no_mesh.bodies[0].visuals[0].mesh = nullptr;
-  EXPECT_THROW(AddRobot(s, no_mesh, StandingAt({0, 0, 0})), robot_models::InputError);
-  EXPECT_THROW(AddPolyline(s, {{0, 0, 0}, {1, 1, 0}}, {1, 1, 1, 1}, 0), robot_models::InputError);
-  EXPECT_THROW(AddDisc(s, {0, 0, 0}, 1, 1, {1, 1, 1, 1}), robot_models::InputError);
+  EXPECT_THROW(AddRobot(s, no_mesh, StandingAt({0, 0, 0})), core::InputError);
+  EXPECT_THROW(AddPolyline(s, {{0, 0, 0}, {1, 1, 0}}, {1, 1, 1, 1}, 0), core::InputError);
+  EXPECT_THROW(AddDisc(s, {0, 0, 0}, 1, 1, {1, 1, 1, 1}), core::InputError);
   const Camera c = MakeCamera("top", Eigen::Vector3d::Zero(), 0);
   const Renderer r;
-  EXPECT_THROW(r.Render(s, c, 0, 10), robot_models::InputError);
-  EXPECT_THROW(r.Render(s, c, 10, 5000), robot_models::InputError);
+  EXPECT_THROW(r.Render(s, c, 0, 10), core::InputError);
+  EXPECT_THROW(r.Render(s, c, 10, 5000), core::InputError);
   auto broken = std::make_shared<robot_models::TriangleMesh>(*UnitBoxMesh());
   broken->indices.push_back(9999);
   broken->indices.push_back(0);
   broken->indices.push_back(1);
   s.meshes.push_back({broken, Eigen::Isometry3d::Identity(), Vector3d::Ones(), {1, 1, 1, 1}});
-  EXPECT_THROW(r.Render(s, c, 10, 10), robot_models::InputError);
+  EXPECT_THROW(r.Render(s, c, 10, 10), core::InputError);
   RenderOptions o;
   o.supersample = 5;
-  EXPECT_THROW(Renderer{o}, robot_models::InputError);
+  EXPECT_THROW(Renderer{o}, core::InputError);
 }
 
 TEST(RendererTest, NaoModelRendersAndBenchReportsFps) {

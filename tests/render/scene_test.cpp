@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "robot_models/input_error.h"
+#include "core/error.h"
 
 namespace render {
 namespace {
@@ -49,7 +49,7 @@ TEST(SceneTest, TrajectoryHasMarkerEveryTenthSample) {
   EXPECT_EQ(s.markers[1].p_W, pts[10]);
   EXPECT_EQ(s.markers[2].p_W, pts[20]);
   pts[3].x() = NAN;
-  EXPECT_THROW(AddTrajectory(s, pts, {1, 0, 0, 1}), robot_models::InputError);
+  EXPECT_THROW(AddTrajectory(s, pts, {1, 0, 0, 1}), core::InputError);
 }
 
 TEST(SceneTest, ArrowPointsAlongAngle) {
@@ -57,7 +57,7 @@ TEST(SceneTest, ArrowPointsAlongAngle) {
   AddArrow(s, {1, 2, 0}, M_PI / 2, 3.0, 0.2, {1, 1, 1, 1});
   ASSERT_EQ(s.flats.size(), 2u);  // shaft and head
   EXPECT_NEAR((s.flats[1].points_W[1] - Vector3d(1, 5, 0)).norm(), 0, 1e-12);  // the tip
-  EXPECT_THROW(AddArrow(s, {0, 0, 0}, 0, -1, 0.1, {1, 1, 1, 1}), robot_models::InputError);
+  EXPECT_THROW(AddArrow(s, {0, 0, 0}, 0, -1, 0.1, {1, 1, 1, 1}), core::InputError);
 }
 
 TEST(SceneTest, RobotVisualsArePosedAndTinted) {

@@ -1,4 +1,4 @@
-// The Nao type-4 model against the numbers of /work/shared/spec/simspark-world.md sections 6-7
+// The Nao type-4 model against the numbers of docs/spec/simspark-world.md sections 6-7
 // (restated here in SimSpark's frame and converted, so a slip in the URDF shows up as a mismatch).
 #include "robot_models/robot_model.h"
 

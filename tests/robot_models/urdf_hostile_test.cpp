@@ -12,11 +12,13 @@
 #include <string>
 #include <vector>
 
-#include "robot_models/input_error.h"
+#include "core/error.h"
 #include "robot_models/robot_model.h"
 #include "robot_models/urdf_values.h"
 
 namespace robot_models {
+
+using core::InputError;
 namespace {
 
 namespace fs = std::filesystem;

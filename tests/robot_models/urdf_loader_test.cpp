@@ -5,11 +5,13 @@
 #include <string>
 #include <vector>
 
-#include "robot_models/input_error.h"
+#include "core/error.h"
 #include "robot_models/mesh_loader.h"
 #include "robot_models/robot_model.h"
 
 namespace robot_models {
+
+using core::InputError;
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;

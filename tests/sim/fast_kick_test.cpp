@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <cstdio>
 
-#include "sim/kick_batch.h"
+#include "sim/kick_context.h"
 #include "sim/scenarios.h"
 #include "sim/skill.h"
 

@@ -7,8 +7,8 @@
 
 #include <cstdio>
 
-#include "learning/rng.h"
-#include "sim/kick_batch.h"
+#include "core/rng.h"
+#include "sim/kick_context.h"
 
 namespace sim {
 namespace {
@@ -21,7 +21,7 @@ std::vector<KickScenario> Scenarios() {
     KickScenario k;
     k.ball = balls[i % 4];
     k.kick_angle_rad = 0.05 * (i % 7 - 3) - 0.1 * k.ball.y() / 3;
-    k.seed = learning::Rng::ForStream(23, i).NextU64();
+    k.seed = core::Rng::ForStream(23, i).NextU64();
     s.push_back(k);
   }
   return s;

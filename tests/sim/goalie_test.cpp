@@ -6,7 +6,7 @@
 #include <limits>
 #include <vector>
 
-#include "robot_models/input_error.h"
+#include "core/error.h"
 #include "sim/dive_trial.h"
 #include "sim/scenarios.h"
 
@@ -94,10 +94,10 @@ TEST(DiveTrialTest, CsvHasOneRowPerCycle) {
 
 TEST(DiveTrialTest, RejectsABadRobotOrReachTime) {
   auto world = MakeDefaultWorld(1);
-  EXPECT_THROW(RunDiveTrial(*world, 1, Skills()), robot_models::InputError);
+  EXPECT_THROW(RunDiveTrial(*world, 1, Skills()), core::InputError);
   DiveTrialOptions o;
   o.reach_times_s = {0.2, 2.0};
-  EXPECT_THROW(RunDiveTrial(*world, 0, Skills(), o), robot_models::InputError);
+  EXPECT_THROW(RunDiveTrial(*world, 0, Skills(), o), core::InputError);
 }
 
 // an independent check of ExtentAlong: every corner of every box enumerated, the head sphere's
@@ -321,7 +321,7 @@ TEST(GoalieTest, ParsesModes) {
   EXPECT_EQ(ParseGoalieMode("diving"), GoalieMode::kDiving);
   EXPECT_EQ(ParseGoalieMode("standing"), GoalieMode::kStanding);
   EXPECT_EQ(ParseGoalieMode("none"), GoalieMode::kNone);
-  EXPECT_THROW(ParseGoalieMode("Diving"), robot_models::InputError);
+  EXPECT_THROW(ParseGoalieMode("Diving"), core::InputError);
   EXPECT_STREQ(GoalieModeName(GoalieMode::kDiving), "diving");
 }
 

@@ -7,7 +7,7 @@
 #include <stdexcept>
 #include <vector>
 
-#include "sim/kick_batch.h"
+#include "sim/kick_context.h"
 #include "sim/kick_stats.h"
 
 namespace sim {

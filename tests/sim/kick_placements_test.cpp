@@ -5,8 +5,8 @@
 
 #include <cmath>
 
-#include "robot_models/input_error.h"
-#include "sim/kick_batch.h"
+#include "core/error.h"
+#include "sim/kick_context.h"
 #include "sim/kick_placements.h"
 
 namespace {
@@ -14,7 +14,7 @@ namespace {
 std::string ErrorOf(const std::string& text) {
   try {
     sim::ParsePlacements(text, "p.csv");
-  } catch (const robot_models::InputError& e) {
+  } catch (const core::InputError& e) {
     return e.what();
   }
   return "";

@@ -6,10 +6,10 @@
 #include <set>
 #include <string>
 
-#include "robot_models/input_error.h"
+#include "core/error.h"
 #include "sim/dive_trial.h"
 #include "sim/goalie.h"
-#include "sim/kick_batch.h"
+#include "sim/kick_context.h"
 #include "sim/scenarios.h"
 
 namespace sim {
@@ -153,7 +153,7 @@ TEST(SelfCollisionRuleTest, TheWindUpCacheRefusesASkillThatTripsIt) {
   try {
     KickContext ctx{o};
     FAIL() << "expected the cache to refuse the skill";
-  } catch (const robot_models::InputError& e) {
+  } catch (const core::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("self-collision"), std::string::npos) << e.what();
     EXPECT_NE(std::string(e.what()).find("--exact-wind-up"), std::string::npos) << e.what();
   }

@@ -6,9 +6,9 @@
 
 #include <cmath>
 
-#include "robot_models/input_error.h"
+#include "core/error.h"
 #include "sim/dive_trial.h"
-#include "sim/kick_batch.h"
+#include "sim/kick_context.h"
 #include "sim/scenarios.h"
 #include "sim/kick_trace.h"
 #include "sim/server_trace.h"
@@ -21,7 +21,7 @@ const std::string kRef = std::string(KICKLAB_TEST_DATA) + "/reference/";
 std::string ErrorOf(const std::string& text) {
   try {
     sim::ParseTrace(text, "t.csv");
-  } catch (const robot_models::InputError& e) {
+  } catch (const core::InputError& e) {
     return e.what();
   }
   return "";
@@ -165,7 +165,7 @@ TEST(ServerTrace, BadFilesNameFileLineFieldAndExpected) {
   EXPECT_NE(ErrorOf(std::string(kHeader) + short_row).find("t.csv:2: 5 fields: expected 19"),
             std::string::npos);
   EXPECT_NE(ErrorOf("").find("t.csv: no header line"), std::string::npos);
-  EXPECT_THROW(sim::ReadTrace(kRef + "no_such_trace.csv"), robot_models::InputError);
+  EXPECT_THROW(sim::ReadTrace(kRef + "no_such_trace.csv"), core::InputError);
 }
 
 }  // namespace

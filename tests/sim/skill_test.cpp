@@ -8,12 +8,12 @@
 #include <numbers>
 #include <sstream>
 
-#include "robot_models/input_error.h"
+#include "core/error.h"
 
 namespace sim {
 namespace {
 
-using robot_models::InputError;
+using core::InputError;
 using robot_models::RobotModel;
 
 constexpr double kRad = std::numbers::pi / 180.0;

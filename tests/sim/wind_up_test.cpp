@@ -3,8 +3,8 @@
 // kicks may differ, since contact is knife-edge chaotic and the replay differs by rounding.
 #include <gtest/gtest.h>
 
-#include "learning/rng.h"
-#include "sim/kick_batch.h"
+#include "core/rng.h"
+#include "sim/kick_context.h"
 #include "sim/kick_stats.h"
 
 namespace sim {
@@ -12,7 +12,7 @@ namespace {
 
 std::vector<KickScenario> Scenarios(int n) {
   std::vector<KickScenario> s(n);
-  for (int i = 0; i < n; ++i) s[i].seed = learning::Rng::ForStream(11, i).NextU64();
+  for (int i = 0; i < n; ++i) s[i].seed = core::Rng::ForStream(11, i).NextU64();
   return s;
 }
 

@@ -63,7 +63,7 @@ TEST(KickMdpTest, BatchedStepsAreBitIdenticalForAnyJobCountAndMatchSingleSteps) 
 
 TEST(KickMdpTest, StartsAreInsideTheBlock) {
   KickMdp mdp(testing::CachedContext(), Stand{});
-  learning::Rng rng(5);
+  core::Rng rng(5);
   const int block = mdp.Grid().BlockOf(12, 0);
   for (int i = 0; i < 20; ++i) {
     const auto p = mdp.StartIn(block, rng);

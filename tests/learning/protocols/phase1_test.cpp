@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
+#include "core/seed_streams.h"
 #include "learning/protocols/stand.h"
 #include "tests/learning/protocols/protocols_fixture.h"
 
@@ -62,8 +63,8 @@ TEST(Phase1Test, BadAnnealingSettingsFailBeforeAnyKick) {
 }
 
 TEST(Phase1Test, KicksUseTheirStreams) {
-  const auto a = Phase1Kicks(0.2, 0.06, 3, 7, kPhase1FinalStreams);
-  const auto b = Phase1Kicks(0.2, 0.06, 3, 7, kPhase1SearchStreams);
+  const auto a = Phase1Kicks(0.2, 0.06, 3, 7, core::kPhase1Final);
+  const auto b = Phase1Kicks(0.2, 0.06, 3, 7, core::kPhase1Search);
   ASSERT_EQ(a.size(), 3u);
   EXPECT_EQ(a[0].radius_m, 0.2);
   EXPECT_EQ(a[2].offset_m, 0.06);

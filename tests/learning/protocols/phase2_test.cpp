@@ -87,11 +87,5 @@ TEST(Phase2Test, BadSettingsFailBeforeAnyKick) {
   EXPECT_THROW(RunPhase2(mdp, o), core::InputError);
 }
 
-TEST(Phase2Test, KickSeedsDependOnEpisodeAndKickOnly) {
-  EXPECT_EQ(Phase2KickSeed(1, 5, 2), Phase2KickSeed(1, 5, 2));
-  EXPECT_NE(Phase2KickSeed(1, 5, 2), Phase2KickSeed(1, 5, 3));
-  EXPECT_NE(Phase2KickSeed(1, 5, 2), Phase2KickSeed(2, 5, 2));
-}
-
 }  // namespace
 }  // namespace protocols

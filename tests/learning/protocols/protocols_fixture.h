@@ -6,7 +6,7 @@
 #include <filesystem>
 #include <string>
 
-#include "sim/kick_batch.h"
+#include "sim/kick_context.h"
 
 namespace protocols::testing {
 

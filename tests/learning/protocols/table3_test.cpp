@@ -41,6 +41,9 @@ TEST(Table3Test, OnePointOfTheGoldenPolicy) {
   EXPECT_LE(e.successful_parameter_sets, learning::kNumActions);
   EXPECT_GE(e.learned_kicks_total, 2);
   EXPECT_LE(e.learned_kicks_total, 4);
+  EXPECT_LE(e.learned_interval.low, e.learned_success_rate / 100);
+  EXPECT_GE(e.learned_interval.high, e.learned_success_rate / 100);
+  EXPECT_LT(e.learned_interval.high - e.learned_interval.low, 1.0);
   for (double rate : {e.learned_success_rate, e.handcoded_success_rate})
     EXPECT_TRUE(rate == 0 || rate == 50 || rate == 100) << rate;
 

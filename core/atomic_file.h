@@ -4,13 +4,13 @@
 #include <string>
 #include <string_view>
 
-namespace learning {
+namespace core {
 
 // test hook: runs after the temporary file is written, fsynced and closed, just before the rename
 using BeforeRenameHook = std::function<void(const std::string& temp_path)>;
 
 // Writes bytes to ".<basename>.tmp.<pid>" in the target's folder, fsyncs it, renames it over path and
-// fsyncs the folder. On failure removes the temporary file and throws robot_models::InputError naming
+// fsyncs the folder. On failure removes the temporary file and throws core::InputError naming
 // the path and the OS error.
 void WriteFileAtomically(const std::string& path, std::string_view bytes,
                          const BeforeRenameHook& before_rename = {});
@@ -27,7 +27,7 @@ std::string TempPathFor(const std::string& path);
 // own target; a writer of many names (the checksum-named Q-table sidecars) calls it for all of them.
 void RemoveStaleTempFiles(const std::string& folder, const std::function<bool(const std::string&)>& is_target);
 
-// Whole file as bytes; throws robot_models::InputError naming the path if it cannot be read.
+// Whole file as bytes; throws core::InputError naming the path if it cannot be read.
 std::string ReadFile(const std::string& path);
 
-}  // namespace learning
+}  // namespace core

@@ -1,9 +1,10 @@
-#include "learning/stats.h"
+#include "core/stats.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
-namespace learning {
+namespace core {
 
 Summary Summarize(const std::vector<double>& values) {
   constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
@@ -50,4 +51,12 @@ nlohmann::json SummaryToJson(const Summary& s) {
   return j;
 }
 
-}  // namespace learning
+RateInterval WilsonInterval(int successes, int trials, double z) {
+  if (trials <= 0) return {};
+  const double n = trials, p = static_cast<double>(successes) / n, z2 = z * z;
+  const double centre = (p + z2 / (2 * n)) / (1 + z2 / n);
+  const double half = z / (1 + z2 / n) * std::sqrt(p * (1 - p) / n + z2 / (4 * n * n));
+  return {std::max(0.0, centre - half), std::min(1.0, centre + half)};
+}
+
+}  // namespace core

@@ -1,8 +1,8 @@
-#include "learning/fingerprint.h"
+#include "core/fingerprint.h"
 
 #include <bit>
 
-namespace learning {
+namespace core {
 
 std::uint64_t Fnv1a64(std::string_view bytes, std::uint64_t hash) {
   for (unsigned char c : bytes) {
@@ -56,4 +56,4 @@ void FingerprintBuilder::AddInteger(std::string_view key, std::int64_t value) {
   text_ += '\n';
 }
 
-}  // namespace learning
+}  // namespace core

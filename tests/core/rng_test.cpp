@@ -1,4 +1,4 @@
-#include "learning/rng.h"
+#include "core/rng.h"
 
 #include <cmath>
 #include <set>
@@ -6,9 +6,9 @@
 
 #include <gtest/gtest.h>
 
-#include "robot_models/input_error.h"
+#include "core/error.h"
 
-namespace learning {
+namespace core {
 namespace {
 
 // golden values from an independent Python transcription of the reference xoshiro256** and
@@ -120,7 +120,7 @@ TEST(RngTest, DeterministicForSeedAndStateRestore) {
   restored.SetState(saved);
   for (int i = 0; i < 20; ++i) EXPECT_EQ(restored.Normal(0, 1) + restored.Uniform01(), first[i]);
 
-  EXPECT_THROW(restored.SetState({0, 0, 0, 0}), robot_models::InputError);
+  EXPECT_THROW(restored.SetState({0, 0, 0, 0}), core::InputError);
 }
 
 TEST(RngTest, StreamsAreDistinctAndUncorrelated) {
@@ -155,4 +155,4 @@ TEST(RngTest, StreamsAreDistinctAndUncorrelated) {
 }
 
 }  // namespace
-}  // namespace learning
+}  // namespace core

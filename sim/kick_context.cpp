@@ -1,9 +1,9 @@
-#include "sim/kick_batch.h"
+#include "sim/kick_context.h"
 
 #include <cstring>
 #include <stdexcept>
 
-#include "learning/work_pool.h"
+#include "core/work_pool.h"
 #include "sim/scenarios.h"
 
 namespace sim {
@@ -99,9 +99,9 @@ KickOutcome DecodeOutcome(const std::string& s) {
 
 std::vector<KickOutcome> RunKicks(KickContext& context, const std::vector<KickScenario>& scenarios,
                                   int jobs) {
-  learning::PoolOptions opts;
+  core::PoolOptions opts;
   opts.jobs = jobs;
-  const auto bytes = learning::RunUnits(
+  const auto bytes = core::RunUnits(
       static_cast<int>(scenarios.size()),
       [&](int unit) { return EncodeOutcome(context.Run(scenarios[unit])); }, opts);
   std::vector<KickOutcome> outcomes;

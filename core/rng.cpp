@@ -1,12 +1,12 @@
-#include "learning/rng.h"
+#include "core/rng.h"
 
 #include <cmath>
 #include <stdexcept>
 #include <string>
 
-#include "robot_models/input_error.h"
+#include "core/error.h"
 
-namespace learning {
+namespace core {
 
 namespace {
 
@@ -91,10 +91,10 @@ bool Rng::Bernoulli(double p) {
 
 void Rng::SetState(const StateWords& s) {
   if (s[0] == 0 && s[1] == 0 && s[2] == 0 && s[3] == 0) {
-    throw robot_models::InputError(
+    throw core::InputError(
         "rng state: all four words are zero; expected a nonzero xoshiro256** state");
   }
   s_ = s;
 }
 
-}  // namespace learning
+}  // namespace core

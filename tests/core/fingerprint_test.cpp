@@ -1,4 +1,4 @@
-#include "learning/fingerprint.h"
+#include "core/fingerprint.h"
 
 #include <gtest/gtest.h>
 
@@ -6,7 +6,7 @@
 #include <cstdint>
 #include <stdexcept>
 
-namespace learning {
+namespace core {
 namespace {
 
 TEST(FingerprintTest, Fnv1a64MatchesPublishedVectors) {
@@ -102,4 +102,4 @@ TEST(FingerprintTest, RejectsBadKeysAndOversizedIntegers) {
 }
 
 }  // namespace
-}  // namespace learning
+}  // namespace core

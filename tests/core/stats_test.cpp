@@ -1,10 +1,10 @@
-#include "learning/stats.h"
+#include "core/stats.h"
 
 #include <cmath>
 
 #include <gtest/gtest.h>
 
-namespace learning {
+namespace core {
 namespace {
 
 TEST(StatsTest, KnownSample) {
@@ -49,5 +49,21 @@ TEST(StatsTest, Json) {
   EXPECT_TRUE(empty.at("max").is_null());
 }
 
+TEST(StatsTest, WilsonIntervalOfASuccessRate) {
+  const RateInterval half = WilsonInterval(5, 10);
+  EXPECT_NEAR(half.low, 0.2366, 1e-4);
+  EXPECT_NEAR(half.high, 0.7634, 1e-4);
+  const RateInterval none = WilsonInterval(0, 10);
+  EXPECT_EQ(none.low, 0.0);
+  EXPECT_NEAR(none.high, 0.2775, 1e-4);
+  const RateInterval all = WilsonInterval(10, 10);
+  EXPECT_NEAR(all.low, 0.7225, 1e-4);
+  EXPECT_EQ(all.high, 1.0);
+  const RateInterval unknown = WilsonInterval(0, 0);
+  EXPECT_EQ(unknown.low, 0.0);
+  EXPECT_EQ(unknown.high, 1.0);
+  EXPECT_LT(WilsonInterval(50, 100).high - WilsonInterval(50, 100).low, half.high - half.low);
+}
+
 }  // namespace
-}  // namespace learning
+}  // namespace core

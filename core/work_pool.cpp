@@ -1,4 +1,4 @@
-#include "learning/work_pool.h"
+#include "core/work_pool.h"
 
 #include <poll.h>
 #include <signal.h>
@@ -18,9 +18,9 @@
 #include <thread>
 #include <utility>
 
-#include "robot_models/input_error.h"
+#include "core/error.h"
 
-namespace learning {
+namespace core {
 namespace {
 
 // reply status sent by a worker ahead of the payload
@@ -58,10 +58,10 @@ void CheckArguments(int num_units, const UnitWork& work, const PoolOptions& opts
                                                  std::to_string(num_units));
   if (!work) throw std::invalid_argument("RunUnits: work is empty");
   if (opts.jobs < 0)
-    throw robot_models::InputError("jobs (--jobs): expected >= 0 (0 = all online cores), got " +
+    throw core::InputError("jobs (--jobs): expected >= 0 (0 = all online cores), got " +
                                    std::to_string(opts.jobs));
   if (opts.retries < 0)
-    throw robot_models::InputError("PoolOptions.retries: expected >= 0, got " +
+    throw core::InputError("PoolOptions.retries: expected >= 0, got " +
                                    std::to_string(opts.retries));
 }
 
@@ -70,7 +70,7 @@ Reply RunGuarded(const UnitWork& work, int unit) {
   const std::string prefix = "work unit " + std::to_string(unit) + " threw: ";
   try {
     return {kOk, work(unit)};
-  } catch (const robot_models::InputError& e) {
+  } catch (const core::InputError& e) {
     return {kBadInput, e.what()};
   } catch (const std::exception& e) {
     return {kFailed, prefix + e.what()};
@@ -80,7 +80,7 @@ Reply RunGuarded(const UnitWork& work, int unit) {
 }
 
 [[noreturn]] void ThrowReply(const Reply& reply) {
-  if (reply.status == kBadInput) throw robot_models::InputError(reply.bytes);
+  if (reply.status == kBadInput) throw core::InputError(reply.bytes);
   throw std::runtime_error(reply.bytes);
 }
 
@@ -419,4 +419,4 @@ std::vector<std::string> RunUnitsLocally(int num_units, const UnitWork& work,
   return RunForked(num_units, work, opts, jobs);
 }
 
-}  // namespace learning
+}  // namespace core

@@ -1,10 +1,10 @@
 // OSMesa, loaded only when something is rendered. libOSMesa pulls in libLLVM (llvmpipe), whose
 // load-time relocations and static constructors cost every kicklab process about 45 MB of RSS, in
-// every worker, even though only `render` and `bench render` draw. So the kicklab binary defines the
+// every worker, even though only `render` and `bench render` draw. So kicklab_render defines the
 // GL and OSMesa entry points the renderer calls as forwarders that dlopen OSMesa on first use, and
-// links with --as-needed (tools/CMakeLists.txt), which then drops libOSMesa from its needed
-// libraries. A GL call added to render/ without a forwarder here still links and works: OSMesa is
-// then simply loaded at start-up again (and `bench episode` shows the RSS).
+// the kicklab binary links with --as-needed (tools/CMakeLists.txt), which then drops libOSMesa from
+// its needed libraries. A GL call added to render/ without a forwarder here still links and works:
+// OSMesa is then simply loaded at start-up again (and `bench episode` shows the RSS).
 #include <GL/osmesa.h>
 #include <GL/gl.h>
 #include <dlfcn.h>

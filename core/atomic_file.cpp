@@ -1,4 +1,4 @@
-#include "learning/atomic_file.h"
+#include "core/atomic_file.h"
 
 #include <fcntl.h>
 #include <signal.h>
@@ -11,12 +11,12 @@
 #include <filesystem>
 #include <functional>
 
-#include "robot_models/input_error.h"
+#include "core/error.h"
 
-namespace learning {
+namespace core {
 namespace {
 
-using robot_models::InputError;
+using core::InputError;
 
 std::string OsError(int err) { return std::strerror(err); }
 
@@ -152,4 +152,4 @@ std::string ReadFile(const std::string& path) {
   return bytes;
 }
 
-}  // namespace learning
+}  // namespace core

@@ -10,7 +10,7 @@
 #include <string_view>
 #include <type_traits>
 
-namespace learning {
+namespace core {
 
 // FNV-1a 64 (Fowler, Noll, Vo; http://www.isthe.com/chongo/tech/comp/fnv/): offset basis and prime
 inline constexpr std::uint64_t kFnv1a64Offset = 14695981039346656037ull;
@@ -53,4 +53,4 @@ class FingerprintBuilder {
   std::string text_;
 };
 
-}  // namespace learning
+}  // namespace core

@@ -4,7 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
-namespace learning {
+namespace core {
 
 struct Summary {
   int n = 0;
@@ -17,8 +17,17 @@ struct Summary {
 // two-pass mean and sample sd; non-finite values propagate
 Summary Summarize(const std::vector<double>& values);
 
+// a success rate's uncertainty: the Wilson score interval of `successes` of `trials` (z = 1.96:
+// 95 %), in [0, 1]; it stays inside [0, 1] and is not empty at 0 or all successes, unlike the
+// normal approximation. trials == 0: {0, 1}, nothing known
+struct RateInterval {
+  double low = 0.0;
+  double high = 1.0;
+};
+RateInterval WilsonInterval(int successes, int trials, double z = 1.96);
+
 // {"mean","sd","min","max"}; undefined or non-finite fields are written as null
 void to_json(nlohmann::json& j, const Summary& s);
 nlohmann::json SummaryToJson(const Summary& s);
 
-}  // namespace learning
+}  // namespace core

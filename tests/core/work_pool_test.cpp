@@ -1,4 +1,4 @@
-#include "learning/work_pool.h"
+#include "core/work_pool.h"
 
 #include <fcntl.h>
 #include <signal.h>
@@ -20,9 +20,9 @@
 
 #include <gtest/gtest.h>
 
-#include "robot_models/input_error.h"
+#include "core/error.h"
 
-namespace learning {
+namespace core {
 namespace {
 
 namespace fs = std::filesystem;
@@ -161,7 +161,7 @@ TEST(WorkPoolTest, UnitThatAlwaysCrashesNamesUnitAndSignal) {
     RunUnits(12, work, opts);
     testing::internal::GetCapturedStderr();
     FAIL() << "expected a throw";
-  } catch (const robot_models::InputError&) {
+  } catch (const core::InputError&) {
     testing::internal::GetCapturedStderr();
     FAIL() << "a crash is not bad input";
   } catch (const std::runtime_error& e) {
@@ -215,7 +215,7 @@ TEST(WorkPoolTest, ExceptionInWorkCarriesItsMessage) {
     try {
       RunUnits(9, work, opts);
       FAIL() << "expected a throw, jobs " << jobs;
-    } catch (const robot_models::InputError&) {
+    } catch (const core::InputError&) {
       FAIL() << "not an InputError, jobs " << jobs;
     } catch (const std::runtime_error& e) {
       EXPECT_STREQ(e.what(), "work unit 4 threw: boom at four") << "jobs " << jobs;
@@ -227,7 +227,7 @@ TEST(WorkPoolTest, ExceptionInWorkCarriesItsMessage) {
 TEST(WorkPoolTest, InputErrorKeepsTypeAndMessage) {
   const std::string message = "phase2.json: field 'episodes': expected a positive integer";
   auto work = [&](int unit) -> std::string {
-    if (unit == 1) throw robot_models::InputError(message);
+    if (unit == 1) throw core::InputError(message);
     return UnitBytes(unit);
   };
   for (int jobs : {1, 2}) {
@@ -236,7 +236,7 @@ TEST(WorkPoolTest, InputErrorKeepsTypeAndMessage) {
     try {
       RunUnits(5, work, opts);
       FAIL() << "expected a throw, jobs " << jobs;
-    } catch (const robot_models::InputError& e) {
+    } catch (const core::InputError& e) {
       EXPECT_EQ(e.what(), message) << "jobs " << jobs;
     }
   }
@@ -294,12 +294,12 @@ TEST(WorkPoolTest, BadOptionsAreInputErrors) {
   try {
     RunUnits(3, UnitBytes, opts);
     FAIL() << "expected a throw";
-  } catch (const robot_models::InputError& e) {
+  } catch (const core::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("--jobs"), std::string::npos) << e.what();
   }
   opts.jobs = 2;
   opts.retries = -1;
-  EXPECT_THROW(RunUnits(3, UnitBytes, opts), robot_models::InputError);
+  EXPECT_THROW(RunUnits(3, UnitBytes, opts), core::InputError);
 }
 
 TEST(WorkPoolTest, InstalledRunnerTakesOverAndNestedCallsStayLocal) {
@@ -334,4 +334,4 @@ TEST(WorkPoolTest, InstalledRunnerTakesOverAndNestedCallsStayLocal) {
 }
 
 }  // namespace
-}  // namespace learning
+}  // namespace core

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-namespace learning {
+namespace core {
 
 using UnitWork = std::function<std::string(int unit)>;
 
@@ -26,7 +26,7 @@ struct PoolOptions {
 };
 
 // Runs work(0) .. work(num_units - 1) and returns the results indexed by unit.
-// Errors: an exception thrown by work() is rethrown in the caller: robot_models::InputError keeps its
+// Errors: an exception thrown by work() is rethrown in the caller: core::InputError keeps its
 // type and message, anything else becomes std::runtime_error("work unit N threw: <what>"), for every
 // job count alike. A worker that dies (signal, exit, EOF mid-message) gets its unit re-run up to
 // opts.retries times; after that std::runtime_error names the unit and how the worker died. On any
@@ -49,4 +49,4 @@ void SetUnitRunner(UnitRunner runner);
 // sysconf(_SC_NPROCESSORS_ONLN), at least 1
 int OnlineCores();
 
-}  // namespace learning
+}  // namespace core

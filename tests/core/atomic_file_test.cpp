@@ -1,4 +1,4 @@
-#include "learning/atomic_file.h"
+#include "core/atomic_file.h"
 
 #include <gtest/gtest.h>
 #include <signal.h>
@@ -9,13 +9,13 @@
 #include <string>
 #include <vector>
 
-#include "robot_models/input_error.h"
+#include "core/error.h"
 
-namespace learning {
+namespace core {
 namespace {
 
 namespace fs = std::filesystem;
-using robot_models::InputError;
+using core::InputError;
 
 class AtomicFileTest : public ::testing::Test {
  protected:
@@ -152,4 +152,4 @@ TEST_F(AtomicFileTest, ReadMissingFileNamesPath) {
 }
 
 }  // namespace
-}  // namespace learning
+}  // namespace core

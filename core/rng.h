@@ -6,7 +6,7 @@
 #include <array>
 #include <cstdint>
 
-namespace learning {
+namespace core {
 
 // one splitmix64 step: advances *state and returns the next output
 std::uint64_t SplitMix64Next(std::uint64_t* state);
@@ -42,4 +42,4 @@ class Rng {
   StateWords s_{};
 };
 
-}  // namespace learning
+}  // namespace core

@@ -1,17 +1,17 @@
-#include "tools/render_scenes.h"
+#include "render/kick_scenes.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
 
-#include "robot_models/input_error.h"
+#include "core/error.h"
 
-namespace tools {
+namespace render {
 namespace {
 
 using Eigen::Vector3d;
-using robot_models::InputError;
+using core::InputError;
 
 // ball farther than this from its start (in the ground plane) has been kicked
 constexpr double kMovedM = 0.005;
@@ -74,7 +74,7 @@ int ContactCycle(const sim::KickOutcome& o) {
   return best;
 }
 
-render::Scene KickScene(const sim::KickOutcome& o, const robot_models::RobotModel& model,
+Scene KickScene(const sim::KickOutcome& o, const robot_models::RobotModel& model,
                         const sim::FieldSpec& field, int cycle) {
   const int n = RecordedCycles(o);
   CheckCycle(cycle, n);
@@ -86,21 +86,21 @@ render::Scene KickScene(const sim::KickOutcome& o, const robot_models::RobotMode
   const int pose_cycle = cycle < 0 ? contact : cycle;
   const int last = cycle < 0 ? n - 1 : cycle;
 
-  render::Scene scene;
-  render::AddField(scene, field);
-  render::AddRobot(scene, model, o.striker_poses[pose_cycle]);
-  if (!o.goalie_poses.empty()) render::AddRobot(scene, model, o.goalie_poses[pose_cycle], kGoalieTint);
-  render::AddBall(scene, cycle < 0 ? o.ball_final : o.ball_path[cycle], ball_radius);
+  Scene scene;
+  AddField(scene, field);
+  AddRobot(scene, model, o.striker_poses[pose_cycle]);
+  if (!o.goalie_poses.empty()) AddRobot(scene, model, o.goalie_poses[pose_cycle], kGoalieTint);
+  AddBall(scene, cycle < 0 ? o.ball_final : o.ball_path[cycle], ball_radius);
   // from the last cycle at rest, so the line starts at the ball's start
   const int first = std::max(0, contact - 1);
   if (last > first) {
     std::vector<Vector3d> traj(o.ball_path.begin() + first, o.ball_path.begin() + last + 1);
     const size_t before = scene.markers.size();
-    render::AddTrajectory(scene, std::move(traj), kTrajectoryColour, 2.5);
+    AddTrajectory(scene, std::move(traj), kTrajectoryColour, 2.5);
     // the 0.2 s dots of a slow or resting ball are larger than the ball and would hide it
     const Vector3d shown = cycle < 0 ? o.ball_final : o.ball_path[cycle];
     scene.markers.erase(std::remove_if(scene.markers.begin() + before, scene.markers.end(),
-                                       [&](const render::PointMarker& m) {
+                                       [&](const PointMarker& m) {
                                          return (m.p_W - shown).norm() < 4 * ball_radius;
                                        }),
                         scene.markers.end());
@@ -108,21 +108,21 @@ render::Scene KickScene(const sim::KickOutcome& o, const robot_models::RobotMode
   return scene;
 }
 
-void AddKickOverlays(render::Scene& scene, const sim::KickOutcome& o, double kick_angle_rad, int cycle) {
+void AddKickOverlays(Scene& scene, const sim::KickOutcome& o, double kick_angle_rad, int cycle) {
   const int n = RecordedCycles(o);
   CheckCycle(cycle, n);
   if (!std::isfinite(kick_angle_rad)) throw InputError("kick overlays: kick angle is not finite");
   const int last = cycle < 0 ? n - 1 : cycle;
   if (last >= 1)
-    render::AddPolyline(scene, std::vector<Vector3d>(o.foot_path.begin(), o.foot_path.begin() + last + 1),
+    AddPolyline(scene, std::vector<Vector3d>(o.foot_path.begin(), o.foot_path.begin() + last + 1),
                         kFootPathColour, 2.0);
   const Vector3d p(o.stand.p_W.x(), o.stand.p_W.y(), 0.005);
-  render::AddMarker(scene, p, kStandColour, 9.0);
+  AddMarker(scene, p, kStandColour, 9.0);
   // scaled with the kick so it reads at any zoom, but never shorter than 0.6 m
   const double travel = (o.ball_final - o.ball_start).head<2>().norm();
   const double len = std::clamp(0.35 * travel, 0.6, 3.0);
   const Vector3d from(o.ball_start.x(), o.ball_start.y(), 0.004);
-  render::AddArrow(scene, from, kick_angle_rad, len, 0.05 * std::max(1.0, len / 1.5), kAimColour);
+  AddArrow(scene, from, kick_angle_rad, len, 0.05 * std::max(1.0, len / 1.5), kAimColour);
 }
 
 namespace {
@@ -130,7 +130,7 @@ namespace {
 // keeps the camera's view direction, puts its target on `target` and moves the eye back along the
 // view direction until every point lies within kMargin of the image's half extents and at least
 // min_depth_m in front of the eye
-render::Camera Dolly(render::Camera cam, const Vector3d& target, const std::vector<Vector3d>& pts,
+Camera Dolly(Camera cam, const Vector3d& target, const std::vector<Vector3d>& pts,
                      double aspect, double min_depth_m) {
   const Vector3d f = (cam.target - cam.eye).normalized();
   const Vector3d r = f.cross(cam.up).normalized();
@@ -149,10 +149,10 @@ render::Camera Dolly(render::Camera cam, const Vector3d& target, const std::vect
 }
 
 // the top view of the box around the points, padded, at least min_x × min_y
-render::Camera TopView(const std::vector<Vector3d>& pts, double pad, double min_x, double min_y,
+Camera TopView(const std::vector<Vector3d>& pts, double pad, double min_x, double min_y,
                        double field_half_length) {
   constexpr double kInf = std::numeric_limits<double>::infinity();
-  render::ZoomBox box{kInf, -kInf, kInf, -kInf};
+  ZoomBox box{kInf, -kInf, kInf, -kInf};
   for (const Vector3d& p : pts) {
     box.x_min = std::min(box.x_min, p.x()), box.x_max = std::max(box.x_max, p.x());
     box.y_min = std::min(box.y_min, p.y()), box.y_max = std::max(box.y_max, p.y());
@@ -163,12 +163,12 @@ render::Camera TopView(const std::vector<Vector3d>& pts, double pad, double min_
   };
   widen(box.x_min, box.x_max, min_x);
   widen(box.y_min, box.y_max, min_y);
-  return render::MakeCamera("top", Vector3d(box.x_min, box.y_min, 0), 0, box, field_half_length);
+  return MakeCamera("top", Vector3d(box.x_min, box.y_min, 0), 0, box, field_half_length);
 }
 
 }  // namespace
 
-render::Camera KickCamera(const std::string& name, const sim::KickOutcome& o, double kick_angle_rad,
+Camera KickCamera(const std::string& name, const sim::KickOutcome& o, double kick_angle_rad,
                           const sim::FieldSpec& field, int w, int h) {
   RecordedCycles(o);
   if (w < 1 || h < 1) throw InputError("kick camera: image size must be positive");
@@ -178,7 +178,7 @@ render::Camera KickCamera(const std::string& name, const sim::KickOutcome& o, do
   const double aspect = static_cast<double>(w) / h;
 
   // validates the name and gives the preset's view direction
-  render::Camera cam = render::MakeCamera(name, focus, kick_angle_rad, std::nullopt, field.HalfLength());
+  Camera cam = MakeCamera(name, focus, kick_angle_rad, std::nullopt, field.HalfLength());
   if (name == "top") return TopView(pts, 0.5, 3.0, 2.0, field.HalfLength());
   if (name == "goal") {
     // the eye stays behind the goal; aim at the focus and open or narrow the view to fit
@@ -200,7 +200,7 @@ render::Camera KickCamera(const std::string& name, const sim::KickOutcome& o, do
   return Dolly(cam, focus + Vector3d(0, 0, 0.25), pts, aspect, 2.5);
 }
 
-render::Camera StrikerCamera(const render::Camera& main, const sim::KickOutcome& o, int cycle,
+Camera StrikerCamera(const Camera& main, const sim::KickOutcome& o, int cycle,
                              const sim::FieldSpec& field, int w, int h) {
   const int n = RecordedCycles(o);
   CheckCycle(cycle, n);
@@ -217,4 +217,4 @@ render::Camera StrikerCamera(const render::Camera& main, const sim::KickOutcome&
   return Dolly(main, 0.5 * (lo + hi), pts, static_cast<double>(w) / h, 0.5);
 }
 
-}  // namespace tools
+}  // namespace render
