@@ -44,3 +44,11 @@ if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE AND TARGET kicklab)
   set_tests_properties(MpiTest.Phase2TableMatchesSingleProcess PROPERTIES
                        TIMEOUT 300 PROCESSORS 2 SKIP_RETURN_CODE 77)
 endif()
+
+# issue 13: install into a temporary prefix, move it, run `kicklab kick` from there (install_test.sh)
+if(TARGET kicklab)
+  add_test(NAME InstallTest.KickRunsFromAMovedPrefix
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_COMMAND} ${CMAKE_BINARY_DIR}
+                   ${PROJECT_SOURCE_DIR})
+  set_tests_properties(InstallTest.KickRunsFromAMovedPrefix PROPERTIES TIMEOUT 300)
+endif()
