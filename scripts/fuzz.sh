@@ -26,8 +26,11 @@ while [ $# -gt 0 ]; do
 done
 [ -n "$targets" ] || targets=$TARGETS_ALL
 
-if [ "$seeds_only" = 0 ] && [ ! -x "$build/tests/fuzz/fuzz_cli" ]; then
-  bash scripts/sanitize.sh --build-only
+# builds the sanitizer tree only when a requested target is missing from it
+if [ "$seeds_only" = 0 ]; then
+  for t in $targets; do
+    [ -x "$build/tests/fuzz/$t" ] || { bash scripts/sanitize.sh --build-only; break; }
+  done
 fi
 
 export ASAN_OPTIONS="${ASAN_OPTIONS:-detect_leaks=1:abort_on_error=1}"
