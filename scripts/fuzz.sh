@@ -45,6 +45,7 @@ make_seeds() {
   case "$target" in
     fuzz_urdf)
       cp tests/data/urdf/*.urdf robot_models/nao_type4.urdf "$dir/"
+      cp tests/fuzz/seeds/urdf/* "$dir/"
       { cat tests/data/urdf/two_link.urdf | sed 's#meshes/tetra.obj#meshes/fuzz.obj#'
         printf '\n#MESH\n'; cat tests/data/urdf/meshes/tetra.obj; } > "$dir/with_mesh.urdf"
       # a chain of 1001 links listed leaf first (once quadratic; now over the link bound)

@@ -125,6 +125,8 @@ INSTANTIATE_TEST_SUITE_P(
         BrokenCase{"missing_mesh.urdf", {"link 'arm' visual", "no_such_mesh.obj", "not found"}},
         BrokenCase{"garbage_mesh.urdf", {"link 'arm' visual", "garbage.obj", "no triangles"}},
         BrokenCase{"empty_mesh.urdf", {"link 'arm' visual", "empty.obj", "assimp cannot read"}},
+        BrokenCase{"bad_index_mesh.urdf",
+                   {"link 'arm' visual", "bad_index.obj", "vertex index out of range"}},
         BrokenCase{"unconnected_link.urdf", {"link 'loose'", "not connected"}},
         BrokenCase{"two_roots.urdf", {"more than one root", "'base'", "'other'"}},
         BrokenCase{"capsule_mismatch.urdf", {"link 'arm'", "kicklab:capsule", "cylinder"}}),
