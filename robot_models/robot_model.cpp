@@ -110,8 +110,11 @@ class Loader {
     std::map<std::string, int> body_index;
     std::map<std::string, Eigen::Isometry3d> X_ML;  // link frames in M at the zero pose
     for (const std::string& name : order) {
-      const urdf::Link& link = *urdf_.getLink(name);
       const std::string where = Where(path_, outline_.LinkLine(name)) + ": link '" + name + "'";
+      const auto link_ptr = urdf_.getLink(name);
+      if (!link_ptr)  // a backstop: the outline's names are checked to be ones urdfdom keeps
+        throw InputError(where + ": urdfdom read no link of that name (expected the name as written)");
+      const urdf::Link& link = *link_ptr;
       // urdfdom drops an element it cannot read and carries on: refuse instead
       const OutlineLink& outline = OutlineOf(name);
       if (link.collision_array.size() != outline.collision_capsules.size() ||
@@ -148,8 +151,11 @@ class Loader {
     }
 
     for (const OutlineJoint& oj : outline_.joints) {
-      const urdf::Joint& uj = *urdf_.getJoint(oj.name);
       const std::string where = Where(path_, oj.line) + ": joint '" + oj.name + "'";
+      const auto joint_ptr = urdf_.getJoint(oj.name);
+      if (!joint_ptr)
+        throw InputError(where + ": urdfdom read no joint of that name (expected the name as written)");
+      const urdf::Joint& uj = *joint_ptr;
       Joint joint;
       joint.name = oj.name;
       joint.parent_body = body_index.at(oj.parent);

@@ -70,12 +70,25 @@ std::string Owner(const tinyxml2::XMLElement& e) {
   throw InputError(Where(path, e.GetLineNum()) + ": " + Owner(e) + "<" + e.Name() + "> " + what);
 }
 
-void CheckNoPercent(const std::string& path, const tinyxml2::XMLElement& e) {
+// no '%' anywhere (urdfdom formats it), printable names
+void CheckText(const std::string& path, const tinyxml2::XMLElement& e) {
   for (const tinyxml2::XMLAttribute* a = e.FirstAttribute(); a; a = a->Next()) {
     if (std::strchr(a->Value(), '%'))
       Fail(path, e, std::string("attribute '") + a->Name() +
                         "' holds '%'; expected no '%' in URDF text (urdfdom 3.0.1 would read it as "
                         "a printf format)");
+  }
+  // names are identifiers: urdfdom and the outline may disagree on one with a control character
+  for (const char* attr : {"name", "link"}) {
+    const char* v = e.Attribute(attr);
+    if (!v) continue;
+    for (const char* c = v; *c; ++c) {
+      const unsigned char u = static_cast<unsigned char>(*c);
+      if (u < 0x20 || u == 0x7f)
+        Fail(path, e, std::string("attribute '") + attr + "' holds control character " +
+                          std::to_string(int(u)) + " at offset " + std::to_string(c - v) +
+                          "; expected a printable name");
+    }
   }
   for (const tinyxml2::XMLNode* n = e.FirstChild(); n; n = n->NextSibling()) {
     if (n->ToText() && std::strchr(n->Value(), '%'))
@@ -126,7 +139,7 @@ void CheckUrdfValues(const std::string& path, const tinyxml2::XMLElement& robot)
   while (!todo.empty()) {
     const tinyxml2::XMLElement& e = *todo.back();
     todo.pop_back();
-    CheckNoPercent(path, e);
+    CheckText(path, e);
     for (const Rule& r : kRules)
       if (std::strcmp(e.Name(), r.element) == 0) CheckNumbers(path, e, r);
     for (const tinyxml2::XMLElement* c = e.FirstChildElement(); c; c = c->NextSiblingElement())

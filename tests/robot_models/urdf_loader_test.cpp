@@ -128,6 +128,8 @@ INSTANTIATE_TEST_SUITE_P(
         BrokenCase{"bad_index_mesh.urdf",
                    {"link 'arm' visual", "bad_index.obj", "vertex index out of range"}},
         BrokenCase{"unconnected_link.urdf", {"link 'loose'", "not connected"}},
+        BrokenCase{"control_char_name.urdf",
+                   {"control character 10", "expected a printable name"}},  // XML reads CR as LF
         BrokenCase{"two_roots.urdf", {"more than one root", "'base'", "'other'"}},
         BrokenCase{"capsule_mismatch.urdf", {"link 'arm'", "kicklab:capsule", "cylinder"}}),
     [](const ::testing::TestParamInfo<BrokenCase>& info) {
