@@ -4,12 +4,7 @@
 set(PYBIND11_FINDPYTHON ON)
 find_package(pybind11 CONFIG REQUIRED)
 
-# tools/ sources the module needs until the architecture split moves them into render/: the kick
-# scenes, and the lazy OSMesa loader (so importing kicklab does not load libLLVM into every worker)
-set(KICKLAB_TOOLS_SOURCES
-  ${PROJECT_SOURCE_DIR}/tools/render_scenes.cpp
-  ${PROJECT_SOURCE_DIR}/tools/osmesa_lazy.cpp)
-pybind11_add_module(_core MODULE src/module.cpp ${KICKLAB_TOOLS_SOURCES})
+pybind11_add_module(_core MODULE src/module.cpp)
 target_link_libraries(_core PRIVATE kicklab_protocols kicklab_sim kicklab_learning kicklab_render
   kicklab_core nlohmann_json::nlohmann_json ${CMAKE_DL_LIBS})
 target_link_options(_core PRIVATE LINKER:--as-needed)

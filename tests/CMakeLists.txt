@@ -9,7 +9,7 @@ set(render_LIBS kicklab_render)
 set(monitor_LIBS kicklab_monitor)
 set(protocols_LIBS kicklab_protocols)
 set(protocols_DIR learning/protocols)
-set(tools_LIBS kicklab_sim kicklab_learning kicklab_render kicklab_monitor)
+set(tools_LIBS kicklab_sim kicklab_render kicklab_monitor)
 foreach(area core robot_models sim learning protocols render monitor tools)
   if(NOT DEFINED ${area}_DIR)
     set(${area}_DIR ${area})
@@ -43,4 +43,12 @@ if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE AND TARGET kicklab)
   # two ranks or two workers at a time: ctest -j counts it as two; 77: mpirun cannot start here
   set_tests_properties(MpiTest.Phase2TableMatchesSingleProcess PROPERTIES
                        TIMEOUT 300 PROCESSORS 2 SKIP_RETURN_CODE 77)
+endif()
+
+# issue 13: install into a temporary prefix, move it, run `kicklab kick` from there (install_test.sh)
+if(TARGET kicklab)
+  add_test(NAME InstallTest.KickRunsFromAMovedPrefix
+           COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_COMMAND} ${CMAKE_BINARY_DIR}
+                   ${PROJECT_SOURCE_DIR})
+  set_tests_properties(InstallTest.KickRunsFromAMovedPrefix PROPERTIES TIMEOUT 300)
 endif()

@@ -19,7 +19,8 @@
 #include "learning/kick_actions.h"
 #include "learning/q_table.h"
 #include "learning/reward.h"
-#include "learning/rng.h"
+#include "core/rng.h"
+#include "core/seed_streams.h"
 #include "learning/protocols/greedy_check.h"
 #include "learning/protocols/kick_mdp.h"
 #include "learning/protocols/phase1.h"
@@ -34,9 +35,9 @@
 #include "core/data_path.h"
 #include "core/error.h"
 #include "sim/input_bounds.h"
-#include "sim/kick_batch.h"
+#include "sim/kick_context.h"
 #include "sim/kick_stats.h"
-#include "tools/render_scenes.h"
+#include "render/kick_scenes.h"
 
 namespace py = pybind11;
 
@@ -154,7 +155,7 @@ py::tuple Kick(const std::string& skill, double radius, double offset, double an
   for (int t = 0; t < trials; ++t) {
     sim::KickScenario s = base;
     if (!noise) s.noise = {0, 0};
-    s.seed = learning::Rng::ForStream(seed, t).NextU64();
+    s.seed = core::TrialSeed(seed, t);
     s.record = trajectories;
     scenarios.push_back(s);
   }
@@ -200,7 +201,7 @@ py::array_t<std::uint8_t> RenderKick(const std::string& skill, double radius, do
     py::gil_scoped_release release;
     sim::KickContext ctx(ContextOptions(skill, goalie, false));
     // seed_of_trial: `seed` is kick's --seed (trial 0 draws its seed from it); else the kick's own
-    sc.seed = seed_of_trial ? learning::Rng::ForStream(seed, 0).NextU64() : seed;
+    sc.seed = seed_of_trial ? core::TrialSeed(seed, 0) : seed;
     sc.record = true;
     const sim::KickOutcome out = ctx.Run(sc);
     const int cycles = static_cast<int>(out.ball_path.size());
@@ -208,9 +209,9 @@ py::array_t<std::uint8_t> RenderKick(const std::string& skill, double radius, do
       throw core::InputError("cycle: expected -1 (the whole kick) or 0 .. " +
                                      std::to_string(cycles - 1) + ", got " + std::to_string(cycle));
     const sim::FieldSpec& field = ctx.GetWorld().Field();
-    render::Scene scene = tools::KickScene(out, ctx.GetWorld().Model(), field, cycle);
-    tools::AddKickOverlays(scene, out, angle, cycle);
-    const render::Camera cam = tools::KickCamera(camera, out, angle, field, width, height);
+    render::Scene scene = render::KickScene(out, ctx.GetWorld().Model(), field, cycle);
+    render::AddKickOverlays(scene, out, angle, cycle);
+    const render::Camera cam = render::KickCamera(camera, out, angle, field, width, height);
     image = render::Renderer().Render(scene, cam, width, height);
   }
   py::array_t<std::uint8_t> rgb({image.h, image.w, 3});

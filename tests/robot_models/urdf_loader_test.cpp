@@ -5,11 +5,13 @@
 #include <string>
 #include <vector>
 
-#include "robot_models/input_error.h"
+#include "core/error.h"
 #include "robot_models/mesh_loader.h"
 #include "robot_models/robot_model.h"
 
 namespace robot_models {
+
+using core::InputError;
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
@@ -125,7 +127,11 @@ INSTANTIATE_TEST_SUITE_P(
         BrokenCase{"missing_mesh.urdf", {"link 'arm' visual", "no_such_mesh.obj", "not found"}},
         BrokenCase{"garbage_mesh.urdf", {"link 'arm' visual", "garbage.obj", "no triangles"}},
         BrokenCase{"empty_mesh.urdf", {"link 'arm' visual", "empty.obj", "assimp cannot read"}},
+        BrokenCase{"bad_index_mesh.urdf",
+                   {"link 'arm' visual", "bad_index.obj", "vertex index out of range"}},
         BrokenCase{"unconnected_link.urdf", {"link 'loose'", "not connected"}},
+        BrokenCase{"control_char_name.urdf",
+                   {"control character 10", "expected a printable name"}},  // XML reads CR as LF
         BrokenCase{"two_roots.urdf", {"more than one root", "'base'", "'other'"}},
         BrokenCase{"capsule_mismatch.urdf", {"link 'arm'", "kicklab:capsule", "cylinder"}}),
     [](const ::testing::TestParamInfo<BrokenCase>& info) {
