@@ -50,9 +50,10 @@ TEST(KickMdpTest, BatchedStepsAreBitIdenticalForAnyJobCountAndMatchSingleSteps) 
     const bool goal = one[i].transition.terminal == learning::KickTerminal::kGoal;
     EXPECT_EQ(one[i].reward, learning::KickReward(goal, one[i].transition.ball_y_for_reward));
     EXPECT_EQ(one[i].terminal, one[i].next_block < 0);
-    if (!one[i].terminal)
+    if (!one[i].terminal) {
       EXPECT_EQ(one[i].next_block,
                 mdp.Grid().BlockOf(one[i].transition.final_x, one[i].transition.final_y));
+    }
   }
   const auto lite = mdp.Transitions(kicks, 2);
   for (std::size_t i = 0; i < kicks.size(); ++i) {
