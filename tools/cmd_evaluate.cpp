@@ -59,14 +59,8 @@ void Run(const EvaluateFlags& f) {
   }
   const protocols::Table3Report report = protocols::RunTable3(mdp, policy.table, o);
 
-  nlohmann::json config = protocols::ContextConfig(ctx_opts);
-  config["policy"] = f.policy;
-  config["policy_fingerprint"] = policy.header.physics_fingerprint;
-  config["set_kicks"] = o.set_kicks;
-  config["test_kicks"] = o.test_kicks;
-  config["max_kicks"] = o.max_kicks;
-  config["angle_bound_kicks"] = o.angle_bound_kicks;
-  config["bound_stride"] = o.bound_stride;
+  const nlohmann::json config = protocols::Table3Config(
+      protocols::ContextConfig(ctx_opts), f.policy, policy.header.physics_fingerprint, o);
   learning::WriteTable(f.out, protocols::MakeHeader(learning::TableKind::kReport, o.seed, config,
                                                     ctx, CommandLine()),
                        protocols::Table3Payload(report));

@@ -160,6 +160,19 @@ Table3Report RunTable3(KickMdp& mdp, const learning::QTable& table, const Table3
   return report;
 }
 
+nlohmann::json Table3Config(nlohmann::json context_config, const std::string& policy_path,
+                            const std::string& policy_fingerprint, const Table3Options& options) {
+  nlohmann::json& c = context_config;
+  c["policy"] = policy_path;
+  c["policy_fingerprint"] = policy_fingerprint;
+  c["set_kicks"] = options.set_kicks;
+  c["test_kicks"] = options.test_kicks;
+  c["max_kicks"] = options.max_kicks;
+  c["angle_bound_kicks"] = options.angle_bound_kicks;
+  c["bound_stride"] = options.bound_stride;
+  return context_config;
+}
+
 nlohmann::json Table3Payload(const Table3Report& report) {
   nlohmann::json entries = nlohmann::json::array();
   for (const Table3Entry& e : report.entries) {

@@ -66,6 +66,10 @@ std::vector<TablePoint> SelectTable3Points(const std::string& spec, const learni
 // the greedy policy `table` from the mdp's stand against the context's goalie
 Table3Report RunTable3(KickMdp& mdp, const learning::QTable& table, const Table3Options& options);
 
+// the report table's configuration: the kick context's (table_header.h ContextConfig), the
+// policy evaluated and the protocol's counts
+nlohmann::json Table3Config(nlohmann::json context_config, const std::string& policy_path,
+                            const std::string& policy_fingerprint, const Table3Options& options);
 // the report table's payload: {"goalie", "rates_unit", "points": [...]}
 nlohmann::json Table3Payload(const Table3Report& report);
 // the Markdown table beside the paper's numbers; `command_line` names how it was made

@@ -458,14 +458,8 @@ py::dict Evaluate(const std::string& policy_path, const std::string& goalie,
   const nlohmann::json payload = protocols::Table3Payload(report);
   const std::string md = protocols::Table3Markdown(report, kPythonCommand);
   if (!out.empty()) {
-    nlohmann::json config = protocols::ContextConfig(co);
-    config["policy"] = policy_path;
-    config["policy_fingerprint"] = policy.header.physics_fingerprint;
-    config["set_kicks"] = o.set_kicks;
-    config["test_kicks"] = o.test_kicks;
-    config["max_kicks"] = o.max_kicks;
-    config["angle_bound_kicks"] = o.angle_bound_kicks;
-    config["bound_stride"] = o.bound_stride;
+    const nlohmann::json config = protocols::Table3Config(
+        protocols::ContextConfig(co), policy_path, policy.header.physics_fingerprint, o);
     learning::WriteTable(out, protocols::MakeHeader(learning::TableKind::kReport, o.seed, config,
                                                     ctx, kPythonCommand), payload);
   }
