@@ -74,17 +74,23 @@ TEST_F(KillResume, KilledAndResumedRunMatchesTheUninterruptedOne) {
   std::mt19937 rng(14);  // fixed: the test is repeatable, the kill moments spread over the run
   for (int trial = 0; trial < 3; ++trial) {
     SCOPED_TRACE("trial " + std::to_string(trial));
-    const std::string out = P("killed" + std::to_string(trial) + ".json");
+    // kill moments are drawn from the timing run's length; when the machine runs faster than it
+    // did then and the run ends before the kill, draw again from half the window, in a new file
+    int window_ms = run_ms;
     int kills = 0;
-    for (int attempt = 0; attempt < 20; ++attempt) {
-      const bool resume = fs::exists(out + ".checkpoint.json");
-      const int at = std::uniform_int_distribution<int>(run_ms / 10, run_ms * 9 / 10)(rng);
-      const int status = Run(Args(out, resume), kills < 2 ? at : -1);
-      if (WIFEXITED(status) && WEXITSTATUS(status) == 0) break;
-      ASSERT_TRUE(WIFSIGNALED(status)) << "exit " << WEXITSTATUS(status);
-      ++kills;
+    std::string out;
+    for (int retry = 0; retry < 6 && kills == 0; ++retry, window_ms /= 2) {
+      out = P("killed" + std::to_string(trial) + "_" + std::to_string(retry) + ".json");
+      for (int attempt = 0; attempt < 20; ++attempt) {
+        const bool resume = fs::exists(out + ".checkpoint.json");
+        const int at = std::uniform_int_distribution<int>(window_ms / 10, window_ms * 9 / 10)(rng);
+        const int status = Run(Args(out, resume), kills < 2 ? at : -1);
+        if (WIFEXITED(status) && WEXITSTATUS(status) == 0) break;
+        ASSERT_TRUE(WIFSIGNALED(status)) << "exit " << WEXITSTATUS(status);
+        ++kills;
+      }
     }
-    EXPECT_GT(kills, 0) << "never killed: the run ended before the kill";
+    EXPECT_GT(kills, 0) << "never killed: every run ended before its kill";
     ASSERT_TRUE(fs::exists(out));
     const auto got = Result(out);
     EXPECT_EQ(got.first, expected.first);
