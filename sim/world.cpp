@@ -555,6 +555,12 @@ WorldSnapshot World::Save() const {
 }
 
 void World::Restore(const WorldSnapshot& s) {
+  // ODE moves a geom to the front of its space's list only when it turns from clean to dirty,
+  // and an episode ends with dirty geoms; cleaning first makes the writes below set one list
+  // order, so the order contacts are generated in (and the solver's rounding) does not depend on
+  // the episodes this process ran before
+  dSpaceClean(ode_->space);
+  for (dSpaceID space : ode_->robot_spaces) dSpaceClean(space);
   std::size_t k = 0;
   auto restore = [&](dBodyID id) { WriteBody(id, s.bodies.at(k++)); };
   restore(ode_->ball);
