@@ -35,6 +35,26 @@ FieldGrid::FieldGrid(int nx, int ny, double length, double width)
   }
 }
 
+FieldGrid ParseGrid(const std::string& what, const std::string& spec) {
+  const std::string expected = "expected COLSxROWS, integers in [1, " + std::to_string(kMaxGridColumns) +
+                               "] x [1, " + std::to_string(kMaxGridRows) + "] (the paper's 60x30)";
+  const std::size_t x = spec.find('x');
+  const auto integer = [&](const std::string& text, int max) {
+    if (text.empty() || text.size() > 4 || text.find_first_not_of("0123456789") != std::string::npos)
+      throw core::InputError(what + ": '" + spec + "': " + expected);
+    const int v = std::stoi(text);
+    if (v < 1 || v > max) throw core::InputError(what + ": '" + spec + "': " + expected);
+    return v;
+  };
+  if (x == std::string::npos) throw core::InputError(what + ": '" + spec + "': " + expected);
+  return FieldGrid(integer(spec.substr(0, x), kMaxGridColumns),
+                   integer(spec.substr(x + 1), kMaxGridRows));
+}
+
+std::string GridName(const FieldGrid& grid) {
+  return std::to_string(grid.Columns()) + "x" + std::to_string(grid.Rows());
+}
+
 double FieldGrid::ColumnEdge(int c) const { return -0.5 * length_ + length_ * c / nx_; }
 double FieldGrid::RowEdge(int r) const { return -0.5 * width_ + width_ * r / ny_; }
 

@@ -9,6 +9,7 @@
 // belong to the last column / row. Off-field points have no block (-1).
 // States: blocks 0..NumBlocks()-1, then GoalState() = NumBlocks(), FailState() = NumBlocks() + 1.
 #include <Eigen/Core>
+#include <string>
 
 #include "core/rng.h"
 
@@ -23,6 +24,10 @@ struct BlockBounds {
   Eigen::Vector2d lower{0.0, 0.0};  // (x, y) m, inclusive
   Eigen::Vector2d upper{0.0, 0.0};  // (x, y) m, exclusive except on the field's far edge
 };
+
+// the largest grid a table may ask for: 240 x 160 blocks of 12.5 cm (a Q-table of 166 MB)
+inline constexpr int kMaxGridColumns = 240;
+inline constexpr int kMaxGridRows = 160;
 
 class FieldGrid {
  public:
@@ -66,5 +71,11 @@ class FieldGrid {
   double length_;
   double width_;
 };
+
+// "COLSxROWS" (e.g. "60x30") → a uniform grid over the field; InputError naming `what` (the flag
+// or field) unless two integers in [1, kMaxGridColumns] x [1, kMaxGridRows]
+FieldGrid ParseGrid(const std::string& what, const std::string& spec);
+// "COLSxROWS" of a grid
+std::string GridName(const FieldGrid& grid);
 
 }  // namespace learning

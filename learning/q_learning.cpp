@@ -1,5 +1,6 @@
 #include "learning/q_learning.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <stdexcept>
@@ -35,6 +36,9 @@ void ValidateQLearnerConfig(const QLearnerConfig& c) {
   Require(c.max_kicks_per_episode >= 1,
           "q-learning config: field 'max_kicks_per_episode': expected an integer >= 1");
   Require(c.batch_size >= 1, "q-learning config: field 'batch_size': expected an integer >= 1");
+  Require(c.start_order != QLearnerConfig::StartOrder::kOutward || c.sweep_episodes >= 1,
+          "q-learning config: field 'sweep_episodes': expected an integer >= 1 with the outward "
+          "start order");
   ValidateRewardSpec(c.reward);
 }
 
@@ -75,6 +79,12 @@ QLearner::QLearner(const QLearnerConfig& config, const FieldGrid& grid,
                                   ": expected a block index in [0, " +
                                   std::to_string(grid_.NumBlocks()) + ")");
   }
+  // from the goal outward; equal distances by block index
+  const BaselineConfig goal;
+  const auto distance = [&](int b) { return (grid_.Centre(b) - Eigen::Vector2d(goal.goal_x, 0.0)).norm(); };
+  outward_blocks_ = start_blocks_;
+  std::stable_sort(outward_blocks_.begin(), outward_blocks_.end(),
+                   [&](int a, int b) { return distance(a) < distance(b); });
   q_ = QTable(grid_.NumStates(), kNumActions, config_.initial_q);
   if (config_.start_mouth_q > 0.0) {
     const BaselineConfig goal;  // goal line and posts
@@ -126,7 +136,13 @@ std::vector<KickRequest> QLearner::ProposeKicks(std::int64_t episode_limit) {
       s.active = true;
       s.episode = next_episode_++;
       rng = core::EpisodeRng(seed_, s.episode);
-      s.start_block = start_blocks_[rng.UniformInt(start_blocks_.size())];
+      // drawn in either order, so the rest of the episode's stream does not depend on it
+      const std::size_t pick = rng.UniformInt(start_blocks_.size());
+      s.start_block = start_blocks_[pick];
+      if (config_.start_order == QLearnerConfig::StartOrder::kOutward &&
+          s.episode < config_.sweep_episodes)
+        s.start_block = outward_blocks_[static_cast<std::size_t>(
+            s.episode * static_cast<std::int64_t>(outward_blocks_.size()) / config_.sweep_episodes)];
       const Eigen::Vector2d p = grid_.UniformPointIn(s.start_block, rng);
       s.state = s.start_block;
       s.ball_x = p.x();

@@ -31,6 +31,13 @@ struct QLearnerConfig {
   // the greedy choice try each such angle once before it settles; kept to the start blocks so that
   // kicks into unexplored blocks do not look promising through gamma * max Q(s')
   double start_mouth_q = 0.0;
+  // where episodes start: uniformly over the start blocks (the paper's), or in a sweep from the
+  // goal outward: the start blocks sorted by the distance of their centres from the goal centre,
+  // episode e < sweep_episodes in the block at index e * n / sweep_episodes, so the blocks a far
+  // chain kicks into are learned before it starts; uniform again after the sweep
+  enum class StartOrder { kRandom, kOutward };
+  StartOrder start_order = StartOrder::kRandom;
+  std::int64_t sweep_episodes = 0;  // with kOutward, >= 1 (phase 2: its episode count)
   int max_kicks_per_episode = 10;  // >= 1; a chain still running after this many kicks ends unscored
   int batch_size = 16;             // episodes in flight per round, >= 1 (changes the result)
   RewardSpec reward;               // Eq. 4, lambda = 100, phi = 10
@@ -180,6 +187,7 @@ class QLearner {
   QLearnerConfig config_;
   FieldGrid grid_;
   std::vector<int> start_blocks_;
+  std::vector<int> outward_blocks_;  // start_blocks_ sorted from the goal outward
   std::uint64_t seed_;
   QTable q_;
   std::vector<QLearnerSlot> slots_;

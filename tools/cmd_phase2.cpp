@@ -17,6 +17,8 @@ struct Phase2Flags {
   std::string goalie = "diving";
   std::string alpha = "1";  // a number in (0, 1], or "visits" for 1/n(s,a)
   std::string out = "policy.json";
+  std::string grid = "60x30";
+  std::string start_order = "random";
   bool exact = false;
   bool quiet = false;
   protocols::Phase2Options run;
@@ -31,6 +33,9 @@ void Run(const Phase2Flags& f) {
   ctx_opts.goalie = sim::ParseGoalieMode(f.goalie);
   sim::KickContext ctx(ctx_opts);
   protocols::Phase2Options o = f.run;
+  if (f.start_order == "outward") o.learner.start_order = learning::QLearnerConfig::StartOrder::kOutward;
+  else if (f.start_order != "random")
+    throw core::InputError("--start-order: expected random or outward, got '" + f.start_order + "'");
   if (f.alpha == "visits") {
     o.learner.alpha_by_visits = true;
   } else {
@@ -41,7 +46,7 @@ void Run(const Phase2Flags& f) {
   o.checkpoint = f.out + ".checkpoint.json";
   o.progress = !f.quiet;
   o.command_line = CommandLine();
-  protocols::KickMdp mdp(ctx, stand);
+  protocols::KickMdp mdp(ctx, stand, learning::ParseGrid("--grid", f.grid));
   const protocols::Phase2Result r = protocols::RunPhase2(mdp, o);
   protocols::WritePhase2Policy(f.out, r, mdp, o.seed, CommandLine());
   const learning::QLearner& l = r.learner;
@@ -59,7 +64,9 @@ void AddPhase2Command(CLI::App& app) {
   learning::QLearnerConfig& l = o.learner;
   auto* cmd = app.add_subcommand("phase2", "Q-learning of the kick angle per block");
   cmd->add_option("--stand", f->stand, "phase-1 table (default kick_stand.json)");
-  cmd->add_option("--blocks", o.blocks, "table3 | all | X,Y[;X,Y...] start blocks (default table3)");
+  cmd->add_option("--blocks", o.blocks, "table3 | half | all | X,Y[;X,Y...] start blocks: the 14 Table III points, every block with centre x >= 0, every block, or the blocks of these points (default table3)");
+  cmd->add_option("--grid", f->grid, "COLSxROWS, the MDP's uniform grid over the 30 m x 20 m field (default 60x30, the paper's)");
+  cmd->add_option("--start-order", f->start_order, "random | outward: episodes start uniformly over the start blocks (the paper's), or in one sweep from the goal outward (default random)");
   cmd->add_option("--episodes", o.episodes, "episodes in all (default 2000)")->check(CLI::Range(std::int64_t{1}, std::int64_t{1} << 40));
   cmd->add_option("--goalie", f->goalie, "diving | standing | none (default diving)");
   cmd->add_option("--alpha", f->alpha, "learning rate in (0, 1], 1 = the paper's rule, or 'visits' = 1/n(s,a), the running mean (default 1)");

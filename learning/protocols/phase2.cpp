@@ -25,6 +25,9 @@ nlohmann::json Phase2Config(const Phase2Options& o, const KickMdp& mdp) {
   config["gamma"] = cfg.gamma;
   if (cfg.alpha_by_visits) config["alpha"] = "visits";
   else config["alpha"] = cfg.alpha;
+  // written only when not the paper's uniform starts, so older tables keep their meaning
+  if (cfg.start_order == learning::QLearnerConfig::StartOrder::kOutward)
+    config["start_order"] = "outward";
   config["initial_q"] = cfg.initial_q;
   config["start_mouth_q"] = cfg.start_mouth_q;
   config["batch_size"] = cfg.batch_size;
@@ -35,7 +38,9 @@ nlohmann::json Phase2Config(const Phase2Options& o, const KickMdp& mdp) {
   return config;
 }
 
-Phase2Result RunPhase2(KickMdp& mdp, const Phase2Options& o) {
+Phase2Result RunPhase2(KickMdp& mdp, const Phase2Options& options) {
+  Phase2Options o = options;
+  o.learner.sweep_episodes = o.episodes;  // an outward sweep spans the whole run
   learning::ValidateQLearnerConfig(o.learner);
   const std::vector<int> blocks = ParseBlocks(o.blocks, mdp.Grid());
   const nlohmann::json config = Phase2Config(o, mdp);

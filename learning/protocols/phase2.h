@@ -14,7 +14,7 @@
 namespace protocols {
 
 struct Phase2Options {
-  std::string blocks = "table3";  // start blocks: table3 | all | X,Y[;X,Y...]
+  std::string blocks = "table3";  // start blocks: table3 | half | all | X,Y[;X,Y...]
   std::int64_t episodes = 2000;
   learning::QLearnerConfig learner;  // epsilon, gamma, alpha, initial Q, batch, max kicks
   std::uint64_t seed = 1;

@@ -34,11 +34,26 @@ void WritePolicy(const std::string& path, const learning::QLearner& learner,
   learning::WriteQTableFile(path, header, payload, q);
 }
 
+learning::FieldGrid GridOfConfig(const std::string& path, const nlohmann::json& config) {
+  learning::StrictObject c(config, path, "created_by.config");
+  const nlohmann::json& grid = c.Any("grid");
+  const auto integer = [&](std::size_t i, int max) {
+    // an integer: unsigned as read from a file, signed as built in memory
+    if (!grid.is_array() || grid.size() != 2 || !grid[i].is_number_integer() ||
+        grid[i].get<std::int64_t>() < 1 || grid[i].get<std::int64_t>() > max)
+      c.Fail("grid", "expected [COLS, ROWS], integers in [1, " + std::to_string(learning::kMaxGridColumns) +
+                         "] x [1, " + std::to_string(learning::kMaxGridRows) + "], got " + grid.dump());
+    return static_cast<int>(grid[i].get<std::int64_t>());
+  };
+  return learning::FieldGrid(integer(0, learning::kMaxGridColumns), integer(1, learning::kMaxGridRows));
+}
+
 Policy ReadPolicy(const std::string& path) {
-  const learning::FieldGrid grid;
+  const learning::FieldGrid grid = GridOfConfig(path, learning::ReadTable(path, learning::TableKind::kPolicy).header.config);
   learning::QTableFile f =
       learning::ReadQTableFile(path, grid.NumStates(), learning::kNumActions);
   Policy p;
+  p.grid = grid;
   p.header = f.header;
   p.table = std::move(f.table);
   p.payload = f.payload;
@@ -105,11 +120,10 @@ int IntField(learning::StrictObject& o, std::string_view key, std::int64_t lo, s
 
 learning::QLearner ReadLearnerCheckpoint(const std::string& path, const nlohmann::json& config,
                                          std::uint64_t seed) {
-  const learning::FieldGrid grid;
-  const learning::Checkpoint c =
-      learning::ReadCheckpoint(path, grid.NumStates(), learning::kNumActions);
   // a resumed run must be the run that made the checkpoint: its seed and every setting, the
-  // episode count included (its table would match no fresh run otherwise)
+  // episode count and grid included (its table would match no fresh run otherwise); compared
+  // before the sidecar is read, whose size follows from the grid
+  learning::Checkpoint c{learning::ReadTable(path, learning::TableKind::kCheckpoint).header, {}, {}};
   if (c.header.seed != seed)
     throw core::InputError(path + ": field created_by.seed: the checkpoint was made with seed " +
                                    std::to_string(c.header.seed) + ", this run has --seed " +
@@ -129,6 +143,8 @@ learning::QLearner ReadLearnerCheckpoint(const std::string& path, const nlohmann
                                    "other settings than this run (" + diff + "); expected the same "
                                    "settings to resume");
   }
+  const learning::FieldGrid grid = GridOfConfig(path, config);
+  c = learning::ReadCheckpoint(path, grid.NumStates(), learning::kNumActions);
   if (!c.table)
     throw core::InputError(path + ": field payload.q_table: expected the Q-table sidecar");
   learning::QLearnerState s = ReadLearnerState(path, config, c.payload);
@@ -145,7 +161,7 @@ learning::QLearner ReadLearnerCheckpoint(const std::string& path, const nlohmann
 
 learning::QLearnerState ReadLearnerState(const std::string& path, const nlohmann::json& config,
                                          const nlohmann::json& payload) {
-  const learning::FieldGrid grid;
+  const learning::FieldGrid grid = GridOfConfig(path, config);
   learning::QLearnerState s;
   learning::StrictObject cfg(config, path, "created_by.config");
   s.config.epsilon = cfg.Number("epsilon");
@@ -155,6 +171,11 @@ learning::QLearnerState ReadLearnerState(const std::string& path, const nlohmann
     s.config.alpha_by_visits = true;
   } else {
     s.config.alpha = cfg.Number("alpha");
+  }
+  if (cfg.Has("start_order")) {  // absent: the paper's uniform starts (phase2.cpp)
+    if (cfg.String("start_order") != "outward") cfg.Fail("start_order", "expected \"outward\" or no field");
+    s.config.start_order = learning::QLearnerConfig::StartOrder::kOutward;
+    s.config.sweep_episodes = cfg.Integer("episodes", 1, std::int64_t{1} << 40);
   }
   s.config.initial_q = cfg.Number("initial_q");
   s.config.start_mouth_q = cfg.Number("start_mouth_q");

@@ -12,6 +12,7 @@ namespace protocols {
 
 struct Policy {
   learning::TableHeader header;
+  learning::FieldGrid grid;  // the grid it was learned on (created_by.config.grid)
   Stand stand;
   std::string goalie;  // the goalie it was learned against
   std::vector<int> start_blocks;
@@ -20,6 +21,10 @@ struct Policy {
 };
 
 // `evaluated`: the fixed-seed greedy check of learning/protocols/greedy_check.h
+// a phase-2 table's grid, created_by.config.grid = [COLS, ROWS]; InputError naming `path` and the
+// field unless two integers within learning::kMaxGridColumns x kMaxGridRows
+learning::FieldGrid GridOfConfig(const std::string& path, const nlohmann::json& config);
+
 void WritePolicy(const std::string& path, const learning::QLearner& learner,
                  const std::vector<int>& start_blocks, const Stand& stand,
                  const nlohmann::json& evaluated, const learning::TableHeader& header);

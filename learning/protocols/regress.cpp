@@ -55,7 +55,7 @@ void RegressPolicy(const RegressOptions& o, RegressedTable& r) {
   std::vector<int> blocks;
   std::vector<double> stored;
   int kicks = 0;
-  const learning::FieldGrid grid;
+  const learning::FieldGrid& grid = policy.grid;
   for (auto& e : p.Objects("evaluated")) {
     blocks.push_back(static_cast<int>(e.Integer("block", 0, grid.NumBlocks() - 1)));
     stored.push_back(e.Number("success_rate"));

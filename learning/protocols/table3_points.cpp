@@ -22,11 +22,29 @@ std::vector<int> ParseBlocks(const std::string& spec, const learning::FieldGrid&
                              const std::string& what) {
   std::vector<int> blocks;
   if (spec == "table3") {
-    for (const auto& p : Table3Points()) blocks.push_back(grid.BlockContaining(p.x, p.y));
+    // Table III's blocks are the paper's 60 x 30 blocks: on another grid, its blocks whose centre
+    // lies in one (a finer grid trains all of the area the protocol starts from), else the block
+    // containing the point
+    const learning::FieldGrid paper;
+    for (const auto& p : Table3Points()) {
+      const learning::BlockBounds area = paper.Bounds(paper.BlockContaining(p.x, p.y));
+      const std::size_t before = blocks.size();
+      for (int b = 0; b < grid.NumBlocks(); ++b) {
+        const auto c = grid.Centre(b);
+        if (c.x() >= area.lower.x() && c.x() < area.upper.x() && c.y() >= area.lower.y() && c.y() < area.upper.y())
+          blocks.push_back(b);
+      }
+      if (blocks.size() == before) blocks.push_back(grid.BlockContaining(p.x, p.y));
+    }
     return blocks;
   }
   if (spec == "all") {
     for (int b = 0; b < grid.NumBlocks(); ++b) blocks.push_back(b);
+    return blocks;
+  }
+  if (spec == "half") {  // the attacking half: blocks whose centre has x >= 0
+    for (int b = 0; b < grid.NumBlocks(); ++b)
+      if (grid.Centre(b).x() >= 0.0) blocks.push_back(b);
     return blocks;
   }
   std::stringstream ss(spec);
@@ -39,7 +57,7 @@ std::vector<int> ParseBlocks(const std::string& spec, const learning::FieldGrid&
                              "y in [-10, 10])");
     blocks.push_back(b);
   }
-  if (blocks.empty()) throw core::InputError(what + ": expected table3, all or X,Y[;X,Y...]");
+  if (blocks.empty()) throw core::InputError(what + ": expected table3, half, all or X,Y[;X,Y...]");
   return blocks;
 }
 

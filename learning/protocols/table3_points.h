@@ -16,7 +16,9 @@ struct TablePoint {
 };
 const std::vector<TablePoint>& Table3Points();
 
-// "table3" | "all" | "X,Y[;X,Y...]" → blocks containing those points, in the order given;
+// "table3" | "half" (centre x >= 0, the attacking half) | "all" | "X,Y[;X,Y...]" → blocks
+// containing those points, in the order given (half and all: by block index; table3 on a grid
+// other than the paper's: the blocks whose centre lies in a point's paper block);
 // InputError naming `what` (the flag or field the spec came from)
 std::vector<int> ParseBlocks(const std::string& spec, const learning::FieldGrid& grid,
                              const std::string& what = "--blocks");

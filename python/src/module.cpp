@@ -445,7 +445,7 @@ py::dict Evaluate(const std::string& policy_path, const std::string& goalie,
   sim::KickContextOptions co =
       ContextOptions(policy.stand.skill, goalie.empty() ? policy.goalie : goalie, cached_wind_up);
   sim::KickContext ctx(co);
-  protocols::KickMdp mdp(ctx, policy.stand);
+  protocols::KickMdp mdp(ctx, policy.stand, policy.grid);
   protocols::Table3Options o;
   o.points = protocols::SelectTable3Points(points, mdp.Grid());
   o.set_kicks = set_kicks;

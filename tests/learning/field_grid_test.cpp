@@ -104,6 +104,25 @@ TEST(FieldGridTest, TableIIIPointsNameTheContainingBlock) {
   EXPECT_EQ(g.RowCol(b10).col, 50);
 }
 
+TEST(FieldGridTest, ParseGridTakesColsByRowsWithinTheBound) {
+  const FieldGrid g = ParseGrid("--grid", "120x45");
+  EXPECT_EQ(g.Columns(), 120);
+  EXPECT_EQ(g.Rows(), 45);
+  EXPECT_EQ(g.Length(), 30.0);
+  EXPECT_EQ(GridName(g), "120x45");
+  EXPECT_EQ(ParseGrid("--grid", "240x160").NumBlocks(), 240 * 160);
+  for (const char* bad : {"", "60", "60x", "x30", "0x30", "60x0", "241x30", "60x161", "60X30", "60x30x",
+                          "-6x30", "6.5x30", "60 x30", "99999x1", "1e2x30"}) {
+    try {
+      ParseGrid("--grid", bad);
+      FAIL() << bad;
+    } catch (const core::InputError& e) {
+      EXPECT_EQ(std::string(e.what()).rfind("--grid: '" + std::string(bad) + "': expected COLSxROWS", 0), 0u)
+          << e.what();
+    }
+  }
+}
+
 TEST(FieldGridTest, SmallGridAndValidation) {
   const FieldGrid g(4, 2, 4.0, 2.0);
   EXPECT_EQ(g.BlockOf(-1.5, -0.5), 0);

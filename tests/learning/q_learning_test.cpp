@@ -320,6 +320,32 @@ TEST(QLearnerTest, EpisodeStartsDependOnSeedAndIndexOnly) {
   }
 }
 
+TEST(QLearnerTest, OutwardStartsSweepFromTheGoalThenGoUniform) {
+  const FieldGrid grid;
+  // given far to near; the sweep takes them near to far, 3 episodes each
+  const std::vector<int> starts = {grid.BlockContaining(0.0, 5.0), grid.BlockContaining(8.0, 0.0),
+                                   grid.BlockContaining(13.0, 2.0), grid.BlockContaining(14.0, 0.0)};
+  QLearnerConfig c;
+  c.start_order = QLearnerConfig::StartOrder::kOutward;
+  c.sweep_episodes = 12;
+  c.batch_size = 5;
+  QLearner l(c, grid, starts, 7);
+  std::map<std::int64_t, int> start_of;
+  l.Train(
+      [&](const KickRequest& r) {
+        if (r.kick == 0) start_of[r.episode] = r.state;
+        return KickOutcomeLite{};  // a fail
+      },
+      60);
+  ASSERT_EQ(start_of.size(), 60u);
+  for (std::int64_t e = 0; e < 12; ++e) EXPECT_EQ(start_of.at(e), starts[3 - e / 3]) << e;
+  std::set<int> after;
+  for (std::int64_t e = 12; e < 60; ++e) after.insert(start_of.at(e));
+  EXPECT_EQ(after.size(), 4u);  // uniform again: every start block in 48 episodes
+  c.sweep_episodes = 0;
+  EXPECT_THROW(QLearner(c, grid, starts, 7), core::InputError);
+}
+
 TEST(QLearnerTest, CheckpointResumesBitIdentically) {
   Noisy env;
   QLearnerConfig c;

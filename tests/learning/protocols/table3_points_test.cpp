@@ -17,6 +17,31 @@ TEST(Table3PointsTest, FourteenPointsInDistinctBlocks) {
   EXPECT_EQ(ParseBlocks("all", grid).size(), static_cast<std::size_t>(grid.NumBlocks()));
 }
 
+TEST(Table3PointsTest, HalfIsEveryBlockWithCentreXAtLeastZero) {
+  const learning::FieldGrid paper;
+  const auto half = ParseBlocks("half", paper);
+  EXPECT_EQ(half.size(), 900u);
+  for (int b : half) EXPECT_GE(paper.Centre(b).x(), 0.25);
+  const learning::FieldGrid odd(5, 2);  // the middle column's centre is x = 0
+  EXPECT_EQ(ParseBlocks("half", odd).size(), 6u);
+}
+
+TEST(Table3PointsTest, Table3OnAFinerGridCoversThePaperBlocks) {
+  const learning::FieldGrid paper, fine(120, 90);
+  const auto blocks = ParseBlocks("table3", fine);
+  ASSERT_EQ(blocks.size(), 14u * 6);  // 2 columns x 3 rows of fine blocks in each paper block
+  for (std::size_t i = 0; i < blocks.size(); ++i) {
+    const auto c = fine.Centre(blocks[i]);
+    const TablePoint& p = Table3Points()[i / 6];
+    EXPECT_EQ(paper.BlockOf(c.x(), c.y()), paper.BlockContaining(p.x, p.y)) << i;
+  }
+  // coarser: the block that contains each point
+  const learning::FieldGrid coarse(15, 10);
+  const auto few = ParseBlocks("table3", coarse);
+  ASSERT_EQ(few.size(), 14u);
+  EXPECT_EQ(few[0], coarse.BlockContaining(10, 0));
+}
+
 TEST(Table3PointsTest, PointListsInTheOrderGiven) {
   const learning::FieldGrid grid;
   EXPECT_EQ(ParseBlocks("12,2;12,0", grid),
