@@ -15,6 +15,8 @@
 // | Q-learner, episode e's start/explore  | EpisodeRng(S, e)                                   |
 // | greedy check, start block i, kick k   | GreedyCheckRng(S, i, k)                            |
 // | Table III / angle bound (a, b, c)     | GridSeed(S, a, b, c)                               |
+// | evaluate --field, start t of block b  | GridSeed(S + 1, b, t, 1)                           |
+// | kick k of chain i of a chain seed C   | GridSeed(C, i, k, 7) (chains.h ChainKickSeed)      |
 // | one kick episode (placement, noise)   | Rng(scenario seed)                                 |
 #include <cstdint>
 

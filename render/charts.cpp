@@ -237,6 +237,105 @@ Image RenderPolicyMap(const std::vector<PolicyMapBlock>& blocks, const sim::Fiel
   return image;
 }
 
+Image RenderFieldMap(const std::vector<FieldMapBlock>& blocks, const std::vector<FieldMapChain>& chains,
+                     const sim::FieldSpec& field, const std::string& title, int max_kicks, int w, int h) {
+  if (w < 320 || h < 160 || w > 4096 || h > 4096)
+    throw InputError("field map: image size " + std::to_string(w) + "x" + std::to_string(h) +
+                     " (expected 320x160 .. 4096x4096)");
+  if (max_kicks < 1) throw InputError("field map: max kicks " + std::to_string(max_kicks) + " (expected >= 1)");
+  for (size_t i = 0; i < blocks.size(); ++i) {
+    const FieldMapBlock& b = blocks[i];
+    const std::string what = "field map block " + std::to_string(i);
+    if (!(b.x_min < b.x_max) || !(b.y_min < b.y_max) || !std::isfinite(b.x_max - b.x_min) ||
+        !std::isfinite(b.y_max - b.y_min))
+      throw InputError(what + ": bounds (expected finite, min < max)");
+    if (!(b.goal_rate01 >= 0 && b.goal_rate01 <= 1))
+      throw InputError(what + ": goal rate " + std::to_string(b.goal_rate01) + " (expected within [0,1])");
+    if (!std::isnan(b.mean_kicks) && !(b.mean_kicks >= 1 && b.mean_kicks <= max_kicks))
+      throw InputError(what + ": mean kicks " + std::to_string(b.mean_kicks) + " (expected within [1, " +
+                       std::to_string(max_kicks) + "] or none)");
+    if (b.learned && !std::isfinite(b.angle_rad)) throw InputError(what + ": angle_rad is not finite");
+  }
+  for (size_t i = 0; i < chains.size(); ++i)
+    for (const Vector2d& p : chains[i].points)
+      if (!p.allFinite()) throw InputError("field map chain " + std::to_string(i) + ": a point is not finite");
+
+  const int s = TextScale(h), pad = 4 * s, line_h = kGlyphHeight * s, bar_w = 10 * s;
+  const std::string title_text =
+      JoinLines(CapLines(WrapText({title}, w - 2 * pad, s), kMaxTitleLines, w - 2 * pad, s));
+  const int top = TextHeight(title_text, s) + 3 * pad + line_h;  // title, then the panel names
+  const int panel_w = (w - pad) / 2, right = bar_w + 3 * s + TextWidth(std::to_string(max_kicks) + ".0", s) + 2 * pad;
+  const int map_w = panel_w - right - pad, map_h = h - top - pad;
+  const double L = field.HalfLength(), W = field.HalfWidth();
+  const double bx0 = -L - 1.0, bx1 = L + field.goal_depth_m + 0.4, by0 = -W - 0.5, by1 = W + 0.5;
+  const double scale = std::min(map_w / (bx1 - bx0), map_h / (by1 - by0));  // pixels per metre
+  const Vector4f grass{0.12f, 0.30f, 0.15f, 1}, line{0.92f, 0.92f, 0.92f, 0.9f}, grey{0.45f, 0.45f, 0.45f, 1};
+
+  Image image(w, h, kChartBackground);
+  DrawText(image, pad, pad, title_text, kText, s);
+  for (int panel = 0; panel < 2; ++panel) {
+    const int ox = pad + panel * panel_w, oy = top;
+    const auto P = [&](double x, double y) {
+      return Vector2d(ox + (x - bx0) * scale, oy + (by1 - y) * scale);
+    };
+    DrawText(image, ox, top - line_h - pad,
+             Fit(panel == 0 ? "GOAL RATE, LEARNED ANGLE, CHAINS" : "MEAN KICKS TO SCORE", map_w + right, s),
+             kDimText, s);
+    const Vector2d f0 = P(-L, W), f1 = P(L, -W);
+    FillRect(image, static_cast<int>(f0.x()), static_cast<int>(f0.y()), static_cast<int>(f1.x()),
+             static_cast<int>(f1.y()), grass);
+    for (const FieldMapBlock& b : blocks) {
+      const Vector2d a = P(b.x_min, b.y_max), c = P(b.x_max, b.y_min);
+      Vector4f colour = ValueColour(b.goal_rate01);
+      if (panel == 1)
+        colour = std::isnan(b.mean_kicks) ? grey
+                 : ValueColour(max_kicks == 1 ? 1.0 : 1.0 - (b.mean_kicks - 1) / (max_kicks - 1));
+      FillRect(image, static_cast<int>(std::lround(a.x())), static_cast<int>(std::lround(a.y())),
+               static_cast<int>(std::lround(c.x())), static_cast<int>(std::lround(c.y())), colour);
+    }
+    // the field's lines and the +x goal
+    DrawRectOutline(image, static_cast<int>(f0.x()), static_cast<int>(f0.y()), static_cast<int>(f1.x()),
+                    static_cast<int>(f1.y()), line);
+    DrawLine(image, P(0, W), P(0, -W), 1.0, line);
+    const double gw = field.goal_width_m / 2;
+    DrawLine(image, P(L, gw), P(L + field.goal_depth_m, gw), 1.5, {1, 0.9f, 0.2f, 1});
+    DrawLine(image, P(L + field.goal_depth_m, gw), P(L + field.goal_depth_m, -gw), 1.5, {1, 0.9f, 0.2f, 1});
+    DrawLine(image, P(L, -gw), P(L + field.goal_depth_m, -gw), 1.5, {1, 0.9f, 0.2f, 1});
+    if (panel == 0) {
+      for (const FieldMapBlock& b : blocks) {
+        if (!b.learned) continue;
+        const double len = 0.8 * std::min(b.x_max - b.x_min, b.y_max - b.y_min);
+        const Vector2d d(std::cos(b.angle_rad), std::sin(b.angle_rad)), n(-d.y(), d.x());
+        const Vector2d c((b.x_min + b.x_max) / 2, (b.y_min + b.y_max) / 2);
+        const Vector2d tail = c - d * (len / 2), tip = c + d * (len / 2);
+        const Vector4f ink{0.05f, 0.55f, 0.95f, 0.95f};
+        DrawLine(image, P(tail.x(), tail.y()), P(tip.x(), tip.y()), 1.2, ink);
+        for (double side : {-1.0, 1.0}) {
+          const Vector2d head = tip - d * (0.35 * len) + n * (side * 0.25 * len);
+          DrawLine(image, P(tip.x(), tip.y()), P(head.x(), head.y()), 1.2, ink);
+        }
+      }
+      for (const FieldMapChain& c : chains) {
+        for (size_t k = 1; k < c.points.size(); ++k)
+          DrawLine(image, P(c.points[k - 1].x(), c.points[k - 1].y()), P(c.points[k].x(), c.points[k].y()),
+                   2.0 * s, {1, 1, 1, 0.95f});
+        for (size_t k = 0; k < c.points.size(); ++k) {
+          const Vector2d p = P(c.points[k].x(), c.points[k].y());
+          const bool last = k + 1 == c.points.size();
+          if (!last) FillDisc(image, p, 2.0 * s, {1, 1, 1, 1});
+          else if (c.scored) FillDisc(image, p, 3.0 * s, {0.2f, 0.95f, 0.3f, 1});
+          else DrawRing(image, p, 3.0 * s, 1.5 * s, {1, 0.25f, 0.2f, 1});
+        }
+      }
+    }
+    const int bar_x = ox + static_cast<int>((bx1 - bx0) * scale) + pad, bar_y0 = oy + line_h, bar_y1 = oy + static_cast<int>((by1 - by0) * scale) - line_h;
+    if (panel == 0) DrawColourBar(image, bar_x, bar_y0, bar_x + bar_w, bar_y1, "100%", "50%", "0%", s);
+    else DrawColourBar(image, bar_x, bar_y0, bar_x + bar_w, bar_y1, "1", Format((1.0 + max_kicks) / 2, 1),
+                       std::to_string(max_kicks), s);
+  }
+  return image;
+}
+
 Image RenderPhase1Map(const std::vector<Phase1Point>& points, const Phase1Bounds& bounds, int w, int h,
                       const std::string& title) {
   CheckChartSize("phase-1 map", w, h);

@@ -1,6 +1,7 @@
 #pragma once
 // 2-D charts as images: the phase-2 policy map (a top view of the field drawn by the renderer, with
-// text and a colour scale added in software) and the phase-1 fitness map (drawn in software).
+// text and a colour scale added in software), the whole-field evaluation map and the phase-1
+// fitness map (both drawn in software).
 #include <Eigen/Core>
 #include <string>
 #include <vector>
@@ -40,6 +41,26 @@ struct ChartLegend {
   int scale = 1;
 };
 ChartLegend PolicyMapLegend(const std::string& value_label, int w, int h);
+
+struct FieldMapBlock {
+  double x_min = 0, x_max = 0, y_min = 0, y_max = 0;  // m, min < max
+  double goal_rate01 = 0;  // the learned chain's goal rate, [0,1]
+  double mean_kicks = 0;   // of the learned chains that scored, [1, max_kicks]; NaN: none scored
+  double angle_rad = 0;    // the learned greedy angle
+  bool learned = false;    // false: no arrow (the block was never visited in training)
+};
+// a ball path: the start, then where each kick left the ball
+struct FieldMapChain {
+  std::vector<Eigen::Vector2d> points;
+  bool scored = false;
+};
+// two top views of the whole field side by side, each with its colour bar: the goal rate per
+// block with the learned kick angle as an arrow and `chains` drawn over it; the mean kicks to
+// score per block (grey where no chain scored). Drawn in software. Throws core::InputError on a
+// block with min >= max or a value out of range, a non-finite chain point, max_kicks < 1, or an
+// image smaller than 320x160.
+Image RenderFieldMap(const std::vector<FieldMapBlock>& blocks, const std::vector<FieldMapChain>& chains,
+                     const sim::FieldSpec& field, const std::string& title, int max_kicks, int w, int h);
 
 struct Phase1Point {
   double radius = 0, offset = 0;  // kick stand parameters, m

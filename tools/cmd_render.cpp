@@ -1,4 +1,5 @@
-// kicklab render kick|policy|phase1: PNG pictures of one kick, a learned policy and a phase-1 trace.
+// kicklab render kick|policy|field|phase1: PNG pictures of one kick, a learned policy, a whole-field
+// evaluation and a phase-1 trace.
 #include <algorithm>
 #include <cctype>
 #include <charconv>
@@ -9,6 +10,7 @@
 #include <sstream>
 
 #include "learning/annealing.h"
+#include "learning/protocols/field_eval.h"
 #include "learning/protocols/policy_file.h"
 #include "learning/protocols/stand.h"
 #include "learning/field_grid.h"
@@ -190,7 +192,7 @@ void RunPolicy(const PolicyRenderOptions& o) {
   const protocols::Policy p = protocols::ReadPolicy(o.policy);
   if (mode.empty()) mode = p.goalie;
 
-  const learning::FieldGrid grid;
+  const learning::FieldGrid& grid = p.grid;
   const learning::RewardSpec reward;
   // the largest reward: a goal at the post, |ballY| = half the goal width
   const double q_max = reward.lambda + reward.phi * sim::FieldSpec().goal_width_m / 2;
@@ -221,6 +223,39 @@ void RunPolicy(const PolicyRenderOptions& o) {
   render::WritePng(o.out, image);
   const nlohmann::json j = {{"out", o.out}, {"goalie", mode}, {"learned_blocks", learned},
                             {"blocks", blocks.size()}};
+  std::printf("%s\n", j.dump().c_str());
+}
+
+// --------------------------------------------------------------------------------------- field
+
+struct FieldRenderOptions {
+  std::string report;
+  int width = 1280, height = 480;
+  std::string out;
+};
+
+void RunField(const FieldRenderOptions& o) {
+  RequirePngPath(o.out);
+  const protocols::FieldReport r = protocols::ReadFieldReport(o.report);
+  std::vector<render::FieldMapBlock> blocks;
+  for (const protocols::FieldBlockResult& b : r.blocks) {
+    const learning::BlockBounds bb = r.grid.Bounds(b.block);
+    const protocols::FieldRates rates = protocols::RatesOf({b});
+    blocks.push_back({bb.lower.x(), bb.upper.x(), bb.lower.y(), bb.upper.y(), rates.learned_goal_rate / 100,
+                      rates.learned_mean_kicks, b.angle_rad, b.visited});
+  }
+  std::vector<render::FieldMapChain> chains;
+  for (const protocols::Chain& c : r.drawn) chains.push_back({c.path, c.scored});
+  const protocols::FieldRates all = protocols::RatesOf(r.blocks);
+  std::string goalie = r.goalie;
+  for (char& ch : goalie) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+  const std::string title = "WHOLE FIELD, GOALIE " + goalie + ", GRID " + learning::GridName(r.grid) +
+                            ": LEARNED " + Fixed(all.learned_goal_rate, 1) + "% VS HAND-CODED " +
+                            Fixed(all.handcoded_goal_rate, 1) + "% WITHIN " +
+                            std::to_string(r.options.max_kicks) + " KICKS";
+  render::WritePng(o.out, render::RenderFieldMap(blocks, chains, sim::FieldSpec(), title,
+                                                 r.options.max_kicks, o.width, o.height));
+  const nlohmann::json j = {{"out", o.out}, {"blocks", blocks.size()}, {"chains", chains.size()}};
   std::printf("%s\n", j.dump().c_str());
 }
 
@@ -276,7 +311,7 @@ void AddSize(CLI::App* cmd, int& width, int& height) {
 }  // namespace
 
 void AddRenderCommand(CLI::App& app) {
-  auto* cmd = app.add_subcommand("render", "write PNG pictures of a kick, a policy or a phase-1 trace");
+  auto* cmd = app.add_subcommand("render", "write PNG pictures of a kick, a policy, a whole-field evaluation or a phase-1 trace");
   cmd->require_subcommand(1);
 
   auto k = std::make_shared<KickRenderOptions>();
@@ -297,6 +332,14 @@ void AddRenderCommand(CLI::App& app) {
   AddSize(policy, p->width, p->height);
   policy->add_option("--out", p->out, "FILE.png")->required();
   policy->callback([p] { RunPolicy(*p); });
+
+  auto fm = std::make_shared<FieldRenderOptions>();
+  auto* field = cmd->add_subcommand("field", "map of a whole-field evaluation: goal rate, learned angle and kicks to score per block, and learned chains");
+  field->add_option("--report", fm->report, "report table written by kicklab evaluate --field")->required();
+  field->add_option("--width", fm->width, "image width in pixels (default 1280)")->check(CLI::Range(320, 4096));
+  field->add_option("--height", fm->height, "image height in pixels (default 480)")->check(CLI::Range(160, 4096));
+  field->add_option("--out", fm->out, "FILE.png")->required();
+  field->callback([fm] { RunField(*fm); });
 
   auto t = std::make_shared<Phase1RenderOptions>();
   auto* phase1 = cmd->add_subcommand("phase1", "fitness map and annealing path of a phase-1 trace");

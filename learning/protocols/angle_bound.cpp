@@ -22,8 +22,8 @@ std::vector<int> BoundCandidates(const learning::FieldGrid& grid, int block, int
   return actions;
 }
 
-AngleBound BestFixedAngle(KickMdp& mdp, int block, int kicks, int stride, std::uint64_t seed, int jobs) {
-  const learning::FieldGrid& grid = mdp.Grid();
+AngleBound BestFixedAngle(KickMdp& mdp, const learning::FieldGrid& grid, int block, int kicks,
+                          int stride, std::uint64_t seed, int jobs) {
   // the mouth (2.1 m wide) plus 1 m beyond each post: the goalie's dive covers up to ~1 m
   const std::vector<int> actions = BoundCandidates(grid, block, stride, 1.05 + 1.0);
   // `kicks` single kicks of each action in `of`, the k-th of round `round` seeded by (round, a, k)

@@ -27,6 +27,8 @@ struct AngleBound {
 // `kicks` fresh kicks with the best angle
 std::vector<int> BoundCandidates(const learning::FieldGrid& grid, int block, int stride,
                                  double half_width_m);
-AngleBound BestFixedAngle(KickMdp& mdp, int block, int kicks, int stride, std::uint64_t seed, int jobs);
+// `block` of `grid` (Table III's blocks are the paper's grid, whatever the policy's)
+AngleBound BestFixedAngle(KickMdp& mdp, const learning::FieldGrid& grid, int block, int kicks,
+                          int stride, std::uint64_t seed, int jobs);
 
 }  // namespace protocols

@@ -7,67 +7,20 @@
 
 #include "core/error.h"
 #include "core/progress.h"
-#include "learning/baseline.h"
 #include "learning/kick_actions.h"
 #include "core/seed_streams.h"
-#include "sim/goalie.h"
 
 namespace protocols {
 namespace {
 
 using core::GridSeed;
 
-// many kick chains at once, one kick of every live chain per round; a chain ends on a goal, a
-// failure, or after max_kicks kicks
-struct Chain {
-  double x, y;
-  int kicks = 0;
-  bool done = false, scored = false;
-};
-
-void RunChains(KickMdp& mdp, std::vector<Chain>& chains, const AimFn& aim, int max_kicks,
-               std::uint64_t seed, int jobs) {
-  for (int round = 0; round < max_kicks; ++round) {
-    std::vector<int> live;
-    std::vector<MdpKick> kicks;
-    for (int i = 0; i < static_cast<int>(chains.size()); ++i) {
-      if (chains[i].done) continue;
-      live.push_back(i);
-      kicks.push_back({chains[i].x, chains[i].y, aim(chains[i].x, chains[i].y), GridSeed(seed, i, round, 7)});
-    }
-    if (live.empty()) return;
-    const auto transitions = mdp.Transitions(kicks, jobs);
-    for (std::size_t k = 0; k < live.size(); ++k) {
-      Chain& c = chains[live[k]];
-      const learning::KickOutcomeLite& lite = transitions[k];
-      ++c.kicks;
-      c.x = lite.final_x;
-      c.y = lite.final_y;
-      if (lite.terminal == learning::KickTerminal::kGoal) c.done = c.scored = true;
-      if (lite.terminal == learning::KickTerminal::kFail) c.done = true;
-    }
-  }
-}
-
-int Goals(const std::vector<Chain>& cs) {
-  int s = 0;
-  for (const auto& c : cs) s += c.scored ? 1 : 0;
-  return s;
-}
-
 double Rate(const std::vector<Chain>& cs) { return cs.empty() ? 0.0 : 100.0 * Goals(cs) / cs.size(); }
-
-// the goalie's y as the hand-coded striker perceives it at kick time: its positioning point
-double GoalieY(sim::KickContext& ctx, double bx, double by) {
-  if (ctx.Setup().goalie_mode != sim::GoalieMode::kDiving) return 0.0;
-  return sim::Goalie::PositionFor({bx, by}, ctx.GetWorld().Field().HalfLength(),
-                                  ctx.Setup().goalie_spec.distance_from_line_m, nullptr)
-      .y();
-}
 
 // successful parameter sets: angles that score in every one of set_kicks test kicks (an angle is
 // dropped at its first miss, so most cost one kick); adds the kicks made to *kicks_made
-int SuccessfulSets(KickMdp& mdp, int block, std::size_t pi, const Table3Options& o, int* kicks_made) {
+int SuccessfulSets(KickMdp& mdp, const learning::FieldGrid& paper, int block, std::size_t pi,
+                   const Table3Options& o, int* kicks_made) {
   std::vector<char> alive(learning::kNumActions, 1);
   for (int k = 0; k < o.set_kicks; ++k) {
     std::vector<int> angles;
@@ -75,7 +28,7 @@ int SuccessfulSets(KickMdp& mdp, int block, std::size_t pi, const Table3Options&
     for (int a = 0; a < learning::kNumActions; ++a) {
       if (!alive[a]) continue;
       core::Rng rng(GridSeed(o.seed, pi, a, k));
-      const auto ball = mdp.StartIn(block, rng);
+      const auto ball = paper.UniformPointIn(block, rng);
       angles.push_back(a);
       kicks.push_back({ball.x(), ball.y(), learning::AngleOfAction(a), rng.NextU64()});
     }
@@ -104,6 +57,9 @@ std::vector<TablePoint> SelectTable3Points(const std::string& spec, const learni
 }
 
 Table3Report RunTable3(KickMdp& mdp, const learning::QTable& table, const Table3Options& o) {
+  // the points' blocks and starts are the paper's 60 x 30 blocks; the policy looks the ball up in
+  // its own grid (the mdp's), so a finer policy is measured from the same starts
+  const learning::FieldGrid paper;
   const learning::FieldGrid& grid = mdp.Grid();
   sim::KickContext& ctx = mdp.Context();
   Table3Report report;
@@ -113,33 +69,28 @@ Table3Report RunTable3(KickMdp& mdp, const learning::QTable& table, const Table3
   for (std::size_t pi = 0; pi < o.points.size(); ++pi) {
     Table3Entry e;
     e.point = o.points[pi];
-    e.block = grid.BlockContaining(e.point.x, e.point.y);
-    const auto centre = grid.Centre(e.block);
+    e.block = paper.BlockContaining(e.point.x, e.point.y);
+    const auto centre = paper.Centre(e.block);
     e.centre_x = centre.x();
     e.centre_y = centre.y();
-    e.successful_parameter_sets = SuccessfulSets(mdp, e.block, pi, o, &e.parameter_set_kicks_total);
+    e.successful_parameter_sets = SuccessfulSets(mdp, paper, e.block, pi, o, &e.parameter_set_kicks_total);
 
     // the learned greedy policy and the hand-coded kick from the same random starts
     std::vector<Chain> starts;
     for (int t = 0; t < o.test_kicks; ++t) {
       core::Rng rng(GridSeed(o.seed + 1, pi, t, 0));
-      const auto ball = mdp.StartIn(e.block, rng);
+      const auto ball = paper.UniformPointIn(e.block, rng);
       starts.push_back(Chain{ball.x(), ball.y()});
     }
     std::vector<Chain> learned = starts, handcoded = starts;
-    const AimFn learned_aim = [&](double x, double y) {
-      const int b = grid.BlockOf(x, y);
-      return learning::AngleOfAction(b < 0 ? learning::kStraightAction : table.GreedyAction(b));
-    };
+    const AimFn learned_aim = GreedyAim(grid, table);
     const std::uint64_t chain_seed = GridSeed(o.seed + 2, pi, 0, 0);
     RunChains(mdp, learned, learned_aim, o.max_kicks, chain_seed, o.jobs);
     // the first chains again, for whoever shows them (RunChains's seeds: the same kicks)
     for (int i = 0; o.show_chain && i < std::min<int>(o.chains_to_show, starts.size()); ++i)
       o.show_chain(starts[i].x, starts[i].y, learned_aim, o.max_kicks,
-                   [&](int kick) { return GridSeed(chain_seed, i, kick, 7); });
-    RunChains(mdp, handcoded, [&](double x, double y) {
-      return learning::HandCodedKick(x, y, GoalieY(ctx, x, y)).angle;
-    }, o.max_kicks, chain_seed, o.jobs);
+                   [&](int kick) { return ChainKickSeed(chain_seed, i, kick); });
+    RunChains(mdp, handcoded, GapKickAim(ctx), o.max_kicks, chain_seed, o.jobs);
     e.learned_success_rate = Rate(learned);
     e.handcoded_success_rate = Rate(handcoded);
     e.learned_interval = core::WilsonInterval(Goals(learned), static_cast<int>(learned.size()));
@@ -147,7 +98,7 @@ Table3Report RunTable3(KickMdp& mdp, const learning::QTable& table, const Table3
     for (const auto& c : learned) e.learned_kicks_total += c.kicks;
     if (o.angle_bound_kicks > 0) {
       e.has_bound = true;
-      e.bound = BestFixedAngle(mdp, e.block, o.angle_bound_kicks, o.bound_stride,
+      e.bound = BestFixedAngle(mdp, paper, e.block, o.angle_bound_kicks, o.bound_stride,
                                GridSeed(o.seed + 3, pi, 0, 0), o.jobs);
     }
     report.entries.push_back(e);

@@ -12,14 +12,12 @@
 
 #include "core/stats.h"
 #include "learning/protocols/angle_bound.h"
+#include "learning/protocols/chains.h"
 #include "learning/protocols/kick_mdp.h"
 #include "learning/protocols/table3_points.h"
 #include "learning/q_table.h"
 
 namespace protocols {
-
-// the kick angle for a ball at (x, y)
-using AimFn = std::function<double(double x, double y)>;
 
 struct Table3Options {
   std::vector<TablePoint> points = Table3Points();

@@ -198,3 +198,41 @@ TEST(ChartsTest, Phase1MapRejectsBadInput) {
 
 }  // namespace
 }  // namespace render
+
+namespace render {
+namespace {
+
+TEST(ChartsTest, FieldMapColoursBlocksByRateAndKicks) {
+  // one 2 m block that always scores in 1 kick, one that never scores
+  std::vector<FieldMapBlock> blocks = {{10, 12, 0, 2, 1.0, 1.0, 0.3, true},
+                                       {10, 12, -2, 0, 0.0, std::nan(""), 0.0, false}};
+  std::vector<FieldMapChain> chains = {{{{0, 0}, {6, 1}, {15, 0.2}}, true}};
+  const Image image = RenderFieldMap(blocks, chains, sim::FieldSpec(), "TEST", 10, 640, 240);
+  EXPECT_EQ(image.w, 640);
+  EXPECT_EQ(image.h, 240);
+  // 2 m at about 9 px/m: tens of pixels of each block colour (the bars hold a few rows too)
+  EXPECT_GT(CountColour(image, ValueColour(1.0), 0), 100);   // the scoring block, both panels
+  EXPECT_GT(CountColour(image, ValueColour(0.0), 0), 100);   // the failing block's rate
+  EXPECT_GT(CountColour(image, {0.45f, 0.45f, 0.45f, 1}, 0), 100);  // no mean kicks: grey
+  EXPECT_EQ(RenderFieldMap(blocks, chains, sim::FieldSpec(), "TEST", 10, 640, 240).rgba, image.rgba);
+}
+
+TEST(ChartsTest, FieldMapRejectsBadInput) {
+  const FieldMapBlock good{10, 12, 0, 2, 0.5, 2.0, 0.0, true};
+  auto bad = [&](FieldMapBlock b) { return RenderFieldMap({b}, {}, sim::FieldSpec(), "T", 10, 640, 240); };
+  FieldMapBlock b = good;
+  b.x_max = b.x_min;
+  EXPECT_THROW(bad(b), core::InputError);
+  b = good, b.goal_rate01 = 1.5;
+  EXPECT_THROW(bad(b), core::InputError);
+  b = good, b.mean_kicks = 11;
+  EXPECT_THROW(bad(b), core::InputError);
+  b = good, b.angle_rad = INFINITY;
+  EXPECT_THROW(bad(b), core::InputError);
+  EXPECT_THROW(RenderFieldMap({good}, {{{{NAN, 0}}, false}}, sim::FieldSpec(), "T", 10, 640, 240), core::InputError);
+  EXPECT_THROW(RenderFieldMap({good}, {}, sim::FieldSpec(), "T", 0, 640, 240), core::InputError);
+  EXPECT_THROW(RenderFieldMap({good}, {}, sim::FieldSpec(), "T", 10, 200, 240), core::InputError);
+}
+
+}  // namespace
+}  // namespace render

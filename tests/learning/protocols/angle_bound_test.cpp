@@ -26,7 +26,7 @@ TEST(AngleBoundTest, CandidatesAimAtTheMouth) {
 TEST(AngleBoundTest, BestAngleIsACandidateAndItsRatesArePercentages) {
   KickMdp mdp(testing::CachedContext(), Stand{});
   const int block = mdp.Grid().BlockOf(13, 0);
-  const AngleBound b = BestFixedAngle(mdp, block, 1, 30, 3, 2);
+  const AngleBound b = BestFixedAngle(mdp, mdp.Grid(), block, 1, 30, 3, 2);
   EXPECT_EQ(b.angles, static_cast<int>(BoundCandidates(mdp.Grid(), block, 30, 2.05).size()));
   EXPECT_EQ(b.kicks_total, b.angles + 1);
   EXPECT_TRUE(b.best_rate == 0 || b.best_rate == 100);

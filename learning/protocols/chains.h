@@ -1,0 +1,45 @@
+#pragma once
+// Kick chains (seed paper §II: the robot kicks until a goal or a fail): many chains at once, one
+// kick of every live chain per round, so a round's kicks run over the worker processes. The aims
+// the evaluations compare: the learned greedy policy, the paper's hand-coded kick beside the
+// goalie, and the hand-coded chain that walks the ball to the goal first.
+#include <Eigen/Core>
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "learning/field_grid.h"
+#include "learning/protocols/kick_mdp.h"
+#include "learning/q_table.h"
+
+namespace protocols {
+
+// the kick angle for a ball at (x, y)
+using AimFn = std::function<double(double x, double y)>;
+
+struct Chain {
+  double x = 0, y = 0;  // m, the ball now
+  int kicks = 0;
+  bool done = false, scored = false;
+  // with RunChains(record): the start, then where each kick left the ball
+  std::vector<Eigen::Vector2d> path;
+};
+
+// the seed of kick `kick` of chain `chain` in a RunChains with `seed`
+std::uint64_t ChainKickSeed(std::uint64_t seed, int chain, int kick);
+
+// up to max_kicks kicks per chain; a chain ends on a goal, a failure, or its last kick
+void RunChains(KickMdp& mdp, std::vector<Chain>& chains, const AimFn& aim, int max_kicks,
+               std::uint64_t seed, int jobs, bool record = false);
+int Goals(const std::vector<Chain>& chains);
+
+// the greedy action of `table` in the block of (x, y) on `grid`; off the grid straight at +x
+AimFn GreedyAim(const learning::FieldGrid& grid, const learning::QTable& table);
+// the seed paper's hand-coded kick: the middle of the larger gap beside the goalie, whose y the
+// striker takes to be its positioning point for the ball (0 unless the goalie dives)
+AimFn GapKickAim(sim::KickContext& context);
+// the hand-coded chain: at the goal centre while the ball is farther than shot_range_m from it,
+// then the gap kick
+AimFn HandCodedChainAim(sim::KickContext& context, double shot_range_m);
+
+}  // namespace protocols

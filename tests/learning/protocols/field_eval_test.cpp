@@ -1,0 +1,78 @@
+#include "learning/protocols/field_eval.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/error.h"
+#include "learning/baseline.h"
+#include "learning/kick_actions.h"
+#include "learning/protocols/table_header.h"
+#include "learning/table_file.h"
+#include "tests/learning/protocols/protocols_fixture.h"
+
+namespace protocols {
+namespace {
+
+TEST(FieldEvalTest, HandCodedChainWalksToTheGoalThenKicksBesideTheGoalie) {
+  sim::KickContext& ctx = testing::CachedContext(sim::GoalieMode::kStanding);
+  const AimFn chain = HandCodedChainAim(ctx, 5.0);
+  // far: straight at the goal centre
+  EXPECT_DOUBLE_EQ(chain(0.0, 3.0), std::atan2(-3.0, 15.0));
+  EXPECT_DOUBLE_EQ(chain(9.9, 0.0), 0.0);
+  // within 5 m of (15, 0): the paper's gap kick (the standing goalie at y = 0)
+  EXPECT_DOUBLE_EQ(chain(12.0, 2.0), GapKickAim(ctx)(12.0, 2.0));
+  EXPECT_DOUBLE_EQ(chain(12.0, 2.0), learning::HandCodedKick(12.0, 2.0, 0.0).angle);
+  EXPECT_DOUBLE_EQ(chain(15.0, 0.5), 0.0);  // on the goal line: straight
+}
+
+TEST(FieldEvalTest, RegionBlocksAreTheCentresInside) {
+  const learning::FieldGrid grid(15, 10);  // 2 m blocks
+  EXPECT_EQ(RegionBlocks(grid, {-15, 15, -10, 10}).size(), 150u);
+  EXPECT_EQ(RegionBlocks(grid, {10, 15, -2, 2}).size(), 3u * 2);
+  EXPECT_THROW(RegionBlocks(grid, {10, 9, -2, 2}), core::InputError);
+  EXPECT_THROW(RegionBlocks(grid, {10, 15, -2, NAN}), core::InputError);
+  EXPECT_THROW(RegionBlocks(grid, {14.5, 15, 9.5, 10}), core::InputError);
+}
+
+TEST(FieldEvalTest, SmallRunIsConsistentDeterministicAndReadsBack) {
+  sim::KickContext& ctx = testing::CachedContext();
+  KickMdp mdp(ctx, Stand{}, learning::FieldGrid(15, 10));
+  learning::QTable table(mdp.Grid().NumStates(), learning::kNumActions, 0.0);
+  FieldEvalOptions o;
+  o.region = {11, 13, -1, 1};  // two blocks: centres (12, -1), (12, 1)
+  o.starts_per_block = 2;
+  o.max_kicks = 2;
+  o.chains_to_draw = 1;
+  o.seed = 3;
+  o.jobs = 1;
+  const FieldReport one = RunFieldEval(mdp, table, o);
+  ASSERT_EQ(one.blocks.size(), 2u);
+  for (const FieldBlockResult& b : one.blocks) {
+    EXPECT_EQ(b.starts, 2);
+    EXPECT_LE(b.learned_goals, 2);
+    EXPECT_GE(b.learned_kicks_scored, b.learned_goals);
+    EXPECT_FALSE(b.visited);
+    EXPECT_EQ(b.angle_rad, 0.0);  // never visited: straight
+  }
+  ASSERT_EQ(one.drawn.size(), 1u);
+  EXPECT_EQ(one.drawn[0].path.size(), static_cast<std::size_t>(one.drawn[0].kicks) + 1);
+  const FieldRates all = RatesOf(one.blocks);
+  EXPECT_EQ(all.starts, 4);
+  o.jobs = 2;
+  const nlohmann::json payload = FieldEvalPayload(one);
+  EXPECT_EQ(FieldEvalPayload(RunFieldEval(mdp, table, o)), payload);
+  EXPECT_EQ(payload.at("summary").at("starts"), 4);
+
+  const std::string path = testing::TempDir("field_eval") + "/report.json";
+  const nlohmann::json config = FieldEvalConfig(ContextConfig(ctx.Options()), "p.json", "0", one);
+  learning::WriteTable(path, MakeHeader(learning::TableKind::kReport, o.seed, config, ctx, "test"), payload);
+  const FieldReport back = ReadFieldReport(path);
+  EXPECT_EQ(back.grid.Columns(), 15);
+  EXPECT_EQ(back.options.max_kicks, 2);
+  EXPECT_EQ(FieldEvalPayload(back).at("blocks"), payload.at("blocks"));
+  EXPECT_EQ(back.drawn.size(), 1u);
+}
+
+}  // namespace
+}  // namespace protocols
