@@ -40,4 +40,13 @@ Trace KickTrace(const KickOutcome& o, const robot_models::RobotModel& model, int
   return t;
 }
 
+RecordedKick RecordKick(KickContext& context, KickScenario scenario) {
+  scenario.record = true;
+  RecordedKick r;
+  r.outcome = context.Run(scenario);
+  const World& w = context.GetWorld();
+  r.trace = KickTrace(r.outcome, w.Model(), context.Setup().skill->StartCycle(), w.Physics().step_s);
+  return r;
+}
+
 }  // namespace sim

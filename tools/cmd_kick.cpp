@@ -3,12 +3,10 @@
 #include <cstdio>
 
 #include "core/atomic_file.h"
-#include "core/seed_streams.h"
 #include "core/error.h"
 #include "sim/kick_context.h"
 #include "sim/kick_placements.h"
-#include "sim/kick_stats.h"
-#include "sim/kick_trace.h"
+#include "sim/kick_series.h"
 #include "tools/cli_util.h"
 #include "tools/commands.h"
 #include "tools/monitor_log_cli.h"
@@ -39,42 +37,30 @@ void Run(const KickOptions& o) {
   // all input is checked before anything runs or is written
   std::vector<sim::Placement> placements;
   if (!o.placements.empty()) placements = sim::ReadPlacements(o.placements);
-  const int kicks = placements.empty() ? o.trials : static_cast<int>(placements.size());
+  sim::KickScenario stand;
+  stand.ball = {ball[0], ball[1]};
+  stand.radius_m = o.radius;
+  stand.offset_m = o.offset;
+  stand.kick_angle_rad = o.angle;
+  if (o.no_noise) stand.noise = {0, 0};
+  const std::vector<sim::KickScenario> scenarios =
+      sim::KickSeriesScenarios(stand, o.trials, o.seed, placements);
   if (!o.trace.empty()) {
-    if (kicks != 1)
-      throw core::InputError("--trace: " + std::to_string(kicks) +
+    if (scenarios.size() != 1)
+      throw core::InputError("--trace: " + std::to_string(scenarios.size()) +
                                      " kicks: expected one (--trials 1 or one placement row)");
     RequireWritableFolder("--trace", o.trace);
   }
   sim::KickContext ctx(ctx_opts);
-  std::vector<sim::KickScenario> scenarios;
-  for (int t = 0; t < kicks; ++t) {
-    sim::KickScenario s;
-    s.ball = {ball[0], ball[1]};
-    s.radius_m = RequireFinite("--radius", o.radius);
-    s.offset_m = RequireFinite("--offset", o.offset);
-    s.kick_angle_rad = RequireFinite("--angle", o.angle);
-    if (o.no_noise) s.noise = {0, 0};
-    s.seed = core::TrialSeed(o.seed, t);
-    if (!placements.empty()) s = sim::WithPlacement(s, placements[t]);
-    scenarios.push_back(s);
+  sim::KickSeries series = sim::RunKickSeries(ctx, scenarios, o.jobs, !o.trace.empty());
+  if (series.trace) {
+    series.trace->comments = {
+        "kicklab kick, skill " + o.skill + ": " + CommandLine(),
+        "columns and frames as the server's simspark_trace_*.csv; t_s = simulated time since the "
+        "placement (state after the step); t_rel_s = 0: the percept the first kick frame is "
+        "computed from"};
+    core::WriteFileAtomically(o.trace, sim::TraceCsv(*series.trace));
   }
-  std::vector<sim::KickOutcome> outcomes;
-  if (!o.trace.empty()) {
-    scenarios[0].record = true;  // in this process: the record does not cross a worker pipe
-    outcomes.push_back(ctx.Run(scenarios[0]));
-    const sim::World& w = ctx.GetWorld();
-    sim::Trace trace = sim::KickTrace(outcomes[0], w.Model(), ctx.Setup().skill->StartCycle(),
-                                      w.Physics().step_s);
-    trace.comments = {"kicklab kick, skill " + o.skill + ": " + CommandLine(),
-                      "columns and frames as the server's simspark_trace_*.csv; t_s = simulated "
-                      "time since the placement (state after the step); t_rel_s = 0: the percept "
-                      "the first kick frame is computed from"};
-    core::WriteFileAtomically(o.trace, sim::TraceCsv(trace));
-  } else {
-    outcomes = sim::RunKicks(ctx, scenarios, o.jobs);
-  }
-  const sim::KickStats stats = sim::SummarizeKicks(outcomes);
   if (!o.log.path.empty()) {
     const int all = static_cast<int>(scenarios.size());  // --trials, or one per placement
     const int n = o.log_trials > 0 ? std::min(o.log_trials, all) : all;
@@ -82,17 +68,12 @@ void Run(const KickOptions& o) {
              log_stride);
   }
   if (o.json) {
-    nlohmann::json j = sim::KickStatsJson(stats);
-    if (!placements.empty()) {
-      nlohmann::json detail = nlohmann::json::array();
-      for (std::size_t i = 0; i < outcomes.size(); ++i)
-        detail.push_back(
-            sim::KickTrialJson(outcomes[i], placements[i], ctx.GetWorld().Ball().radius_m));
-      j["trials_detail"] = detail;
-    }
+    const nlohmann::json j =
+        sim::KickSeriesJson(series, placements, ctx.GetWorld().Ball().radius_m);
     std::printf("%s\n", j.dump().c_str());
     return;
   }
+  const sim::KickStats& stats = series.stats;
   std::printf("skill %s, radius %.4f m, offset %.4f m, angle %.4f rad, %d trials\n", o.skill.c_str(),
               o.radius, o.offset, o.angle, stats.trials);
   auto line = [](const char* name, const core::Summary& s) {
