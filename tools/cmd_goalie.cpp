@@ -1,13 +1,11 @@
 // kicklab goalie: the goalie dive alone, in the real-server setup of goalie-dive.md, measured the
 // same way (torso-down time, lateral reach over time) and printed beside the server's figures.
-#include <nlohmann/json.hpp>
-
 #include <cstdio>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "sim/dive_run.h"
 #include "sim/dive_trial.h"
-#include "sim/scenarios.h"
 #include "sim/server_trace.h"
 #include "tools/cli_util.h"
 #include "tools/commands.h"
@@ -38,28 +36,22 @@ void Run(const GoalieOptions& o) {
     throw core::InputError("--dive: '" + o.dive + "': expected left or right");
   }
   const int log_stride = CheckLogFlags(o.log, "--log", sim::PhysicsSpec{}.step_s);
-  constexpr int kTraceCyclesBefore = 5;  // as the server's simspark_trace_dive_nominal.csv
   if (!o.trace.empty()) {
     RequireWritableFolder("--trace", o.trace);
-    opts.trace_cycles_before = kTraceCyclesBefore;
+    opts.trace_cycles_before = sim::kDiveTraceCyclesBefore;
   }
   // a log shows the whole trial; the trace is then cut from it
   if (!o.log.path.empty()) opts.trace_cycles_before = sim::DiveTrialOptions::kFromPlacement;
-  auto world = sim::MakeDefaultWorld(1);
-  const sim::GoalieSkills skills = sim::LoadGoalieSkills(world->Model());
-  const sim::DiveTrialResult r = sim::RunDiveTrial(*world, 0, skills, opts);
+  const sim::DiveRun run = sim::RunDefaultDive(opts);
+  const sim::DiveTrialResult& r = run.result;
   if (r.status != sim::StepStatus::kOk) {
     std::fprintf(stderr, "kicklab goalie: numerical trouble in the physics step\n");
     ExitStatus() = 1;
   }
   if (!o.csv.empty()) core::WriteFileAtomically(o.csv, sim::DiveCsv(r));
-  if (!o.log.path.empty()) LogDive(*world, r, o.log, log_stride);
+  if (!o.log.path.empty()) LogDive(*run.world, r, o.log, log_stride);
   if (!o.trace.empty()) {
-    const double dt = world->Physics().step_s;
-    std::vector<sim::TraceFrame> frames;
-    for (const sim::TraceFrame& f : r.trace)
-      if (f.t_rel_s > -(kTraceCyclesBefore + 0.5) * dt) frames.push_back(f);
-    sim::Trace trace = sim::TraceFromFrames(frames, world->Model(), sim::DiveTraceBodies(), dt);
+    sim::Trace trace = sim::DiveTrace(run, sim::kDiveTraceCyclesBefore);
     trace.comments = {"kicklab goalie --dive " + o.dive + ": " + CommandLine(),
                       "columns and frames as the server's simspark_trace_*.csv; t_s = simulated "
                       "time since the placement; t_rel_s = 0: the percept the first dive command "
@@ -67,12 +59,7 @@ void Run(const GoalieOptions& o) {
     core::WriteFileAtomically(o.trace, sim::TraceCsv(trace));
   }
   if (o.json) {
-    // the field order of the contract: the torso time, then the reaches
-    nlohmann::ordered_json j;
-    j["torso_below_0_25_s"] = r.torso_below_s < 0 ? nlohmann::ordered_json(nullptr)
-                                                  : nlohmann::ordered_json(r.torso_below_s);
-    j["reach_m"] = r.reach_m;
-    std::printf("%s\n", j.dump().c_str());
+    std::printf("%s\n", sim::DiveJson(r).dump().c_str());
     return;
   }
   std::printf("goalie dive %s from (%.2f, %.2f), torso z at t = 0: %.3f m\n", o.dive.c_str(),
