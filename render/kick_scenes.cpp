@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/error.h"
+#include "render/renderer.h"
 
 namespace render {
 namespace {
@@ -215,6 +216,15 @@ Camera StrikerCamera(const Camera& main, const sim::KickOutcome& o, int cycle,
   for (const Vector3d& p : pts) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
   if (main.orthographic) return TopView(pts, 0.15, 0.8, 0.6, field.HalfLength());
   return Dolly(main, 0.5 * (lo + hi), pts, static_cast<double>(w) / h, 0.5);
+}
+
+double BenchKickSceneFps(const sim::KickOutcome& outcome, const robot_models::RobotModel& model,
+                         const sim::FieldSpec& field, int w, int h, int frames) {
+  const Scene scene = KickScene(outcome, model, field);
+  const Camera cam = KickCamera("side", outcome, 0.0, field, w, h);
+  Renderer renderer;
+  renderer.Render(scene, cam, w, h);  // context creation and first-frame setup not timed
+  return BenchRenderFps(scene, cam, w, h, frames);
 }
 
 }  // namespace render

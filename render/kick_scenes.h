@@ -1,6 +1,6 @@
 #pragma once
 // Scenes and cameras for a recorded kick (sim::KickScenario::record = true), shared by
-// `kicklab render kick` and `kicklab bench render`.
+// `kicklab render kick` and `kicklab bench render`, and that bench's frame rate.
 #include <string>
 
 #include "render/camera.h"
@@ -51,5 +51,10 @@ Camera KickCamera(const std::string& name, const sim::KickOutcome& outcome,
 // the view direction of `main` (a perspective camera moved in, or a top view zoomed in)
 Camera StrikerCamera(const Camera& main, const sim::KickOutcome& outcome, int cycle,
                              const sim::FieldSpec& field, int w, int h);
+
+// frames per second rendering the kick's KickScene through its "side" KickCamera at w×h, after
+// one untimed frame (the lazy OSMesa load and context creation); `kicklab bench render`
+double BenchKickSceneFps(const sim::KickOutcome& outcome, const robot_models::RobotModel& model,
+                         const sim::FieldSpec& field, int w, int h, int frames);
 
 }  // namespace render
