@@ -2,7 +2,7 @@
 // The throughput figures of `kicklab bench`, on the scenarios the tests use: the ball alone and a
 // standing Nao (steps per wall second), kick episodes through RunKicks (episodes and simulated
 // seconds per wall second, what the wind-up and settle caches saved), their speedup at two workers,
-// and the peak memory of one worker. Every figure is a JSON object of named numbers.
+// and the peak memory of one worker. Each measurement is a JSON object of named figures.
 #include <memory>
 #include <nlohmann/json.hpp>
 #include <vector>
