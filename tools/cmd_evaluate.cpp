@@ -35,8 +35,14 @@ struct EvaluateFlags {
   std::vector<CLI::Option*> field_only, table3_only;  // options of one protocol
 };
 
-std::string MarkdownPath(const std::string& json_path) {
-  return json_path.substr(0, json_path.rfind(".json")) + ".md";
+// the report table at --out, then its Markdown beside it (report.md), printed too
+void WriteReport(const EvaluateFlags& f, const sim::KickContext& ctx, std::uint64_t seed,
+                 const nlohmann::json& config, const nlohmann::json& payload, const std::string& md) {
+  learning::WriteTable(f.out, protocols::MakeHeader(learning::TableKind::kReport, seed, config, ctx,
+                                                    CommandLine()),
+                       payload);
+  core::WriteFileAtomically(f.out.substr(0, f.out.rfind(".json")) + ".md", md);
+  std::printf("%s", md.c_str());
 }
 
 void RunField(const EvaluateFlags& f, sim::KickContext& ctx, const sim::KickContextOptions& ctx_opts,
@@ -54,12 +60,8 @@ void RunField(const EvaluateFlags& f, sim::KickContext& ctx, const sim::KickCont
   const protocols::FieldReport report = protocols::RunFieldEval(mdp, policy.table, o);
   const nlohmann::json config = protocols::FieldEvalConfig(
       protocols::ContextConfig(ctx_opts), f.policy, policy.header.physics_fingerprint, report);
-  learning::WriteTable(f.out, protocols::MakeHeader(learning::TableKind::kReport, o.seed, config,
-                                                    ctx, CommandLine()),
-                       protocols::FieldEvalPayload(report));
-  const std::string md = protocols::FieldEvalMarkdown(report, CommandLine());
-  core::WriteFileAtomically(MarkdownPath(f.out), md);
-  std::printf("%s", md.c_str());
+  WriteReport(f, ctx, o.seed, config, protocols::FieldEvalPayload(report),
+              protocols::FieldEvalMarkdown(report, CommandLine()));
 }
 
 void Run(const EvaluateFlags& f) {
@@ -100,13 +102,9 @@ void Run(const EvaluateFlags& f) {
 
   const nlohmann::json config = protocols::Table3Config(
       protocols::ContextConfig(ctx_opts), f.policy, policy.header.physics_fingerprint, o);
-  learning::WriteTable(f.out, protocols::MakeHeader(learning::TableKind::kReport, o.seed, config,
-                                                    ctx, CommandLine()),
-                       protocols::Table3Payload(report));
-  const std::string md = protocols::Table3Markdown(report, CommandLine());
   if (chain_log) chain_log->Write();
-  core::WriteFileAtomically(MarkdownPath(f.out), md);
-  std::printf("%s", md.c_str());
+  WriteReport(f, ctx, o.seed, config, protocols::Table3Payload(report),
+              protocols::Table3Markdown(report, CommandLine()));
 }
 
 }  // namespace

@@ -293,7 +293,7 @@ def train(stand: Optional[str | os.PathLike[str]] = None, skill: str = "ut",
           start_mouth_q: float = 0.0, max_kicks: int = 10, batch_size: int = 16, seed: int = 1,
           jobs: int = 0, cached_wind_up: bool = True, eval_kicks: int = 20,
           out: Optional[str | os.PathLike[str]] = None) -> TrainResult:
-    """Phase 2 as ``kicklab phase2``: Q-learning from the start ``blocks`` (table3, all or
+    """Phase 2 as ``kicklab phase2``: Q-learning from the start ``blocks`` (table3, half, all or
     "X,Y;X,Y") against ``goalie``, from the stand of a phase-1 table (``stand``) or the given
     skill, radius and offset. ``alpha="visits"`` is the running mean 1/n(s,a). ``out``: also
     write the policy table (with its Q-table sidecar), which ``evaluate`` reads."""
@@ -305,7 +305,7 @@ def train(stand: Optional[str | os.PathLike[str]] = None, skill: str = "ut",
     if not by_visits and not 0 < a <= 1:
         raise ValueError(f"alpha: expected a number in (0, 1] or 'visits', got {alpha!r}")
     if not isinstance(blocks, str):
-        raise ValueError(f"blocks: expected table3, all or 'X,Y[;X,Y...]', got {blocks!r}")
+        raise ValueError(f"blocks: expected table3, half, all or 'X,Y[;X,Y...]', got {blocks!r}")
     d = _core.phase2(_skill(skill), _number("radius", radius), _number("offset", offset),
                      _choice("goalie", goalie, GOALIES), blocks,
                      _integer("episodes", episodes, 1, 2**40), _number("epsilon", epsilon),
