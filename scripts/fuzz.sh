@@ -61,9 +61,9 @@ make_seeds() {
       ;;
     fuzz_table)
       cp tests/fuzz/seeds/table/* "$dir/"
-      # the first byte picks the reader (fuzz_table.cpp): every JSON seed for each of the seven
+      # the first byte picks the reader (fuzz_table.cpp): every JSON seed for each of the eight
       for f in tests/data/golden/*.json tests/fuzz/seeds/table_json/*.json; do
-        for r in 0 2 4 6 8 10 12; do
+        for r in 0 2 4 6 8 10 12 14; do
           { printf "\\$(printf %o "$r")"; cat "$f"; } > "$dir/$(basename "$f").$r"
         done
       done

@@ -1,7 +1,7 @@
 // libFuzzer target: the table readers. The first byte picks what the rest is:
-//   even: a table's JSON text, given to the reader (byte / 2) % 7 picks: the kind check, phase1 and
+//   even: a table's JSON text, given to the reader (byte / 2) % 8 picks: the kind check, phase1 and
 //         report tables, the policy and checkpoint readers (with phase 2's learner-state reader),
-//         phase 2's stand and policy readers;
+//         phase 2's stand reader, the field report reader and the policy reader;
 //   odd:  the bytes of a Q-table sidecar for a 2 x 3 table, whose trailer and JSON record the
 //         target makes consistent, so the fuzzer reaches the value checks behind the checksum.
 // Bad input must be an InputError, nothing else.
@@ -13,6 +13,7 @@
 #include "learning/table_file.h"
 #include "core/error.h"
 #include "tests/fuzz/fuzz_util.h"
+#include "learning/protocols/field_eval.h"
 #include "learning/protocols/policy_file.h"
 #include "learning/protocols/stand.h"
 
@@ -42,6 +43,7 @@ void OneReader(const std::string& path, int reader) {
       });
       break;
     case 5: Try([&] { protocols::ReadStand(path); }); break;
+    case 6: Try([&] { protocols::ReadFieldReport(path); }); break;
     default: Try([&] { protocols::ReadPolicy(path); }); break;
   }
 }
@@ -68,7 +70,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (size < 1) return 0;
   const std::string rest(reinterpret_cast<const char*>(data + 1), size - 1);
   if (data[0] % 2 == 0) {
-    OneReader(kicklab_fuzz::WriteScratch("t.json", rest), (data[0] / 2) % 7);
+    OneReader(kicklab_fuzz::WriteScratch("t.json", rest), (data[0] / 2) % 8);
   } else {
     Sidecar(rest);
   }
