@@ -80,14 +80,13 @@ QLearner::QLearner(const QLearnerConfig& config, const FieldGrid& grid,
                                   std::to_string(grid_.NumBlocks()) + ")");
   }
   // from the goal outward; equal distances by block index
-  const BaselineConfig goal;
+  const BaselineConfig goal;  // goal line and posts
   const auto distance = [&](int b) { return (grid_.Centre(b) - Eigen::Vector2d(goal.goal_x, 0.0)).norm(); };
   outward_blocks_ = start_blocks_;
   std::stable_sort(outward_blocks_.begin(), outward_blocks_.end(),
                    [&](int a, int b) { return distance(a) < distance(b); });
   q_ = QTable(grid_.NumStates(), kNumActions, config_.initial_q);
   if (config_.start_mouth_q > 0.0) {
-    const BaselineConfig goal;  // goal line and posts
     for (int b : start_blocks_) {
       const auto c = grid_.Centre(b);
       if (c.x() >= goal.goal_x) continue;
