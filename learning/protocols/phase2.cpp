@@ -72,9 +72,11 @@ Phase2Result RunPhase2(KickMdp& mdp, const Phase2Options& options) {
     progress.Report(line, static_cast<double>(learner.EpisodesCompleted() - at_start),
                     static_cast<double>(o.episodes - at_start));
   }
-  // a fixed-seed greedy check per start block (at most 64), for `kicklab regress`
-  const std::vector<int> check_blocks(blocks.begin(),
-                                      blocks.begin() + std::min<std::size_t>(blocks.size(), 64));
+  // a fixed-seed greedy check per start block, for `kicklab regress`: at most 64, spread evenly
+  // over the start blocks (the first 64 of a half or the whole field are one far side line)
+  std::vector<int> check_blocks;
+  const std::size_t checks = std::min<std::size_t>(blocks.size(), 64);
+  for (std::size_t i = 0; i < checks; ++i) check_blocks.push_back(blocks[i * blocks.size() / checks]);
   std::vector<GreedyCheck> evaluated =
       CheckGreedy(mdp, learner.Table(), check_blocks, o.eval_kicks, o.seed, o.jobs);
   return Phase2Result{std::move(learner), blocks, std::move(evaluated), config};

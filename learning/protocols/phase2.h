@@ -23,7 +23,7 @@ struct Phase2Options {
   std::string checkpoint;
   std::int64_t checkpoint_every = 0;
   bool resume = false;
-  int eval_kicks = 20;     // greedy check kicks per start block (the first 64 blocks)
+  int eval_kicks = 20;     // greedy check kicks per start block (at most 64, spread evenly)
   bool progress = false;   // a progress line per round on stderr
   std::string command_line;  // recorded in the checkpoint's header
 };
