@@ -218,11 +218,12 @@ std::string FieldEvalMarkdown(const FieldReport& report, const std::string& comm
      << "By column (x of the block centres, all rows together):\n\n"
      << "| x | blocks | learned % | hand-coded % | learned kicks | hand-coded kicks |\n"
      << "|---|---|---|---|---|---|\n";
-  std::map<double, std::vector<FieldBlockResult>> columns;
-  for (const FieldBlockResult& b : report.blocks) columns[b.x].push_back(b);
-  for (const auto& [x, blocks] : columns) {
+  // by grid column (equal x centres can differ in the last bit between rows)
+  std::map<int, std::vector<FieldBlockResult>> columns;
+  for (const FieldBlockResult& b : report.blocks) columns[report.grid.RowCol(b.block).col].push_back(b);
+  for (const auto& [col, blocks] : columns) {
     const FieldRates r = RatesOf(blocks);
-    md << "| " << x << " | " << blocks.size() << " | " << fixed(r.learned_goal_rate) << " | "
+    md << "| " << blocks.front().x << " | " << blocks.size() << " | " << fixed(r.learned_goal_rate) << " | "
        << fixed(r.handcoded_goal_rate) << " | " << fixed(r.learned_mean_kicks) << " | "
        << fixed(r.handcoded_mean_kicks) << " |\n";
   }
