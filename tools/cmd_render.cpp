@@ -44,6 +44,12 @@ std::string Fixed(double v, int decimals) {
   return buf;
 }
 
+// chart titles are upper case (the font draws lower case as upper case anyway)
+std::string Upper(std::string text) {
+  for (char& ch : text) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+  return text;
+}
+
 // ---------------------------------------------------------------------------------------- kick
 
 struct KickRenderOptions : KickFlags {
@@ -213,9 +219,7 @@ void RunPolicy(const PolicyRenderOptions& o) {
     }
     blocks.push_back(m);
   }
-  std::string upper_mode = mode;
-  for (char& ch : upper_mode) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
-  std::string title = "PHASE 2 POLICY, GOALIE " + upper_mode;
+  std::string title = "PHASE 2 POLICY, GOALIE " + Upper(mode);
   if (mode != p.goalie) title += " (LEARNED VS " + p.goalie + ")";
   title += ": " + std::to_string(learned) + " LEARNED BLOCKS";
   const std::string label = "value (max Q / " + Fixed(q_max, 1) + ")";
@@ -247,9 +251,7 @@ void RunField(const FieldRenderOptions& o) {
   std::vector<render::FieldMapChain> chains;
   for (const protocols::Chain& c : r.drawn) chains.push_back({c.path, c.scored});
   const protocols::FieldRates all = protocols::RatesOf(r.blocks);
-  std::string goalie = r.goalie;
-  for (char& ch : goalie) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
-  const std::string title = "WHOLE FIELD, GOALIE " + goalie + ", GRID " + learning::GridName(r.grid) +
+  const std::string title = "WHOLE FIELD, GOALIE " + Upper(r.goalie) + ", GRID " + learning::GridName(r.grid) +
                             ": LEARNED " + Fixed(all.learned_goal_rate, 1) + "% VS HAND-CODED " +
                             Fixed(all.handcoded_goal_rate, 1) + "% WITHIN " +
                             std::to_string(r.options.max_kicks) + " KICKS";
