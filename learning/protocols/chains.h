@@ -25,6 +25,13 @@ struct Chain {
   std::vector<Eigen::Vector2d> path;
 };
 
+// a chain not yet kicked, with the ball at `ball`
+inline Chain ChainFrom(const Eigen::Vector2d& ball) {
+  Chain c;
+  c.x = ball.x(), c.y = ball.y();
+  return c;
+}
+
 // the seed of kick `kick` of chain `chain` in a RunChains with `seed`
 std::uint64_t ChainKickSeed(std::uint64_t seed, int chain, int kick);
 

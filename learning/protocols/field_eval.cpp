@@ -53,16 +53,19 @@ std::vector<int> FarStarts(const learning::FieldGrid& grid, const std::vector<in
 
 FieldRates RatesOf(const std::vector<FieldBlockResult>& blocks) {
   FieldRates r;
-  int lg = 0, hg = 0, lk = 0, hk = 0;
+  int lg = 0, hg = 0, lk = 0, hk = 0, lkb = 0, hkb = 0;
   for (const FieldBlockResult& b : blocks) {
     r.starts += b.starts;
     lg += b.learned_goals, hg += b.handcoded_goals;
     lk += b.learned_kicks_scored, hk += b.handcoded_kicks_scored;
+    r.both_scored += b.both_scored, lkb += b.learned_kicks_both, hkb += b.handcoded_kicks_both;
   }
   r.learned_goal_rate = Percent(lg, r.starts);
   r.handcoded_goal_rate = Percent(hg, r.starts);
   r.learned_mean_kicks = MeanOrNaN(lk, lg);
   r.handcoded_mean_kicks = MeanOrNaN(hk, hg);
+  r.learned_mean_kicks_both_scored = MeanOrNaN(lkb, r.both_scored);
+  r.handcoded_mean_kicks_both_scored = MeanOrNaN(hkb, r.both_scored);
   return r;
 }
 
@@ -96,7 +99,7 @@ FieldReport RunFieldEval(KickMdp& mdp, const learning::QTable& table, const Fiel
     for (int t = 0; t < o.starts_per_block; ++t) {
       core::Rng rng(core::GridSeed(o.seed + 1, b, t, 1));
       const auto ball = grid.UniformPointIn(b, rng);
-      starts.push_back(Chain{ball.x(), ball.y()});
+      starts.push_back(ChainFrom(ball));
     }
   const std::uint64_t chain_seed = core::GridSeed(o.seed + 2, 0, 0, 1);
   std::vector<Chain> learned = starts, handcoded = starts;
@@ -119,6 +122,10 @@ FieldReport RunFieldEval(KickMdp& mdp, const learning::QTable& table, const Fiel
       const Chain& h = handcoded[bi * o.starts_per_block + t];
       if (l.scored) ++r.learned_goals, r.learned_kicks_scored += l.kicks;
       if (h.scored) ++r.handcoded_goals, r.handcoded_kicks_scored += h.kicks;
+      if (l.scored && h.scored) {
+        ++r.both_scored;
+        r.learned_kicks_both += l.kicks, r.handcoded_kicks_both += h.kicks;
+      }
     }
     const double p = static_cast<double>(r.handcoded_goals) / r.starts;
     const double se = std::sqrt(p * (1 - p) / r.starts);
@@ -152,7 +159,10 @@ nlohmann::json RatesJson(const FieldRates& r) {
           {"learned_goal_rate", r.learned_goal_rate},
           {"handcoded_goal_rate", r.handcoded_goal_rate},
           {"learned_mean_kicks", NumberOrNull(r.learned_mean_kicks)},
-          {"handcoded_mean_kicks", NumberOrNull(r.handcoded_mean_kicks)}};
+          {"handcoded_mean_kicks", NumberOrNull(r.handcoded_mean_kicks)},
+          {"both_scored", r.both_scored},
+          {"learned_mean_kicks_both_scored", NumberOrNull(r.learned_mean_kicks_both_scored)},
+          {"handcoded_mean_kicks_both_scored", NumberOrNull(r.handcoded_mean_kicks_both_scored)}};
 }
 
 }  // namespace
@@ -213,6 +223,8 @@ std::string FieldEvalMarkdown(const FieldReport& report, const std::string& comm
      << "| | learned | hand-coded |\n|---|---|---|\n"
      << "| goal rate % | " << fixed(all.learned_goal_rate) << " | " << fixed(all.handcoded_goal_rate) << " |\n"
      << "| mean kicks to score | " << fixed(all.learned_mean_kicks) << " | " << fixed(all.handcoded_mean_kicks)
+     << " |\n| mean kicks where both scored (" << all.both_scored << " starts) | "
+     << fixed(all.learned_mean_kicks_both_scored) << " | " << fixed(all.handcoded_mean_kicks_both_scored)
      << " |\n\nBlocks where learned >= hand-coded minus one standard error: " << report.blocks_not_worse
      << " of " << n << "; strictly above: " << report.blocks_better << " of " << n << ".\n\n"
      << "By column (x of the block centres, all rows together):\n\n"
@@ -256,6 +268,15 @@ FieldReport ReadFieldReport(const std::string& path) {
       e.learned_kicks_scored = static_cast<int>(std::lround(b.Number("learned_mean_kicks") * e.learned_goals));
     if (e.handcoded_goals > 0)
       e.handcoded_kicks_scored = static_cast<int>(std::lround(b.Number("handcoded_mean_kicks") * e.handcoded_goals));
+    const int both_max = std::min(e.learned_goals, e.handcoded_goals);
+    e.both_scored = static_cast<int>(b.Integer("both_scored", 0, both_max));
+    if (e.both_scored > 0) {
+      const auto kicks = [&](std::string_view mean) {
+        return static_cast<int>(std::lround(b.Number(mean) * e.both_scored));
+      };
+      e.learned_kicks_both = kicks("learned_mean_kicks_both_scored");
+      e.handcoded_kicks_both = kicks("handcoded_mean_kicks_both_scored");
+    }
     r.blocks.push_back(e);
   }
   for (learning::StrictObject& c : p.Objects("chains")) {

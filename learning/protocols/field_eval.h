@@ -34,15 +34,21 @@ struct FieldBlockResult {
   int starts = 0;
   int learned_goals = 0, handcoded_goals = 0;
   int learned_kicks_scored = 0, handcoded_kicks_scored = 0;  // kicks of the chains that scored
+  // the starts where both chains scored, and their kicks there: the learned chain scores from starts
+  // the hand-coded one does not, so only these compare the kicks of the two like for like
+  int both_scored = 0, learned_kicks_both = 0, handcoded_kicks_both = 0;
   bool visited = false;   // the policy learned this block (a visit in its Q-table)
   double angle_rad = 0;   // the learned greedy angle (straight when never visited)
 };
 
-// a block's or the summary's rates: percent, and mean kicks of the chains that scored (NaN: none)
+// a block's or the summary's rates: percent, and mean kicks of the chains that scored (NaN: none),
+// and over the starts where both scored
 struct FieldRates {
   int starts = 0;
   double learned_goal_rate = 0, handcoded_goal_rate = 0;
   double learned_mean_kicks = 0, handcoded_mean_kicks = 0;
+  int both_scored = 0;
+  double learned_mean_kicks_both_scored = 0, handcoded_mean_kicks_both_scored = 0;
 };
 FieldRates RatesOf(const std::vector<FieldBlockResult>& blocks);
 

@@ -80,7 +80,7 @@ Table3Report RunTable3(KickMdp& mdp, const learning::QTable& table, const Table3
     for (int t = 0; t < o.test_kicks; ++t) {
       core::Rng rng(GridSeed(o.seed + 1, pi, t, 0));
       const auto ball = paper.UniformPointIn(e.block, rng);
-      starts.push_back(Chain{ball.x(), ball.y()});
+      starts.push_back(ChainFrom(ball));
     }
     std::vector<Chain> learned = starts, handcoded = starts;
     const AimFn learned_aim = GreedyAim(grid, table);

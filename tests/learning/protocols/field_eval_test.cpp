@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 #include "core/error.h"
@@ -35,6 +36,26 @@ TEST(FieldEvalTest, RegionBlocksAreTheCentresInside) {
   EXPECT_THROW(RegionBlocks(grid, {14.5, 15, 9.5, 10}), core::InputError);
 }
 
+TEST(FieldEvalTest, RatesCompareKicksOnlyWhereBothChainsScored) {
+  FieldBlockResult a;
+  a.starts = 4, a.learned_goals = 3, a.handcoded_goals = 1;
+  a.learned_kicks_scored = 12, a.handcoded_kicks_scored = 2;
+  a.both_scored = 1, a.learned_kicks_both = 3, a.handcoded_kicks_both = 2;
+  FieldBlockResult b;
+  b.starts = 4, b.learned_goals = 2, b.handcoded_goals = 2;
+  b.learned_kicks_scored = 4, b.handcoded_kicks_scored = 6;
+  b.both_scored = 2, b.learned_kicks_both = 4, b.handcoded_kicks_both = 6;
+  const FieldRates r = RatesOf({a, b});
+  EXPECT_EQ(r.starts, 8);
+  EXPECT_DOUBLE_EQ(r.learned_goal_rate, 62.5);
+  EXPECT_DOUBLE_EQ(r.learned_mean_kicks, 16.0 / 5);
+  EXPECT_DOUBLE_EQ(r.handcoded_mean_kicks, 8.0 / 3);
+  EXPECT_EQ(r.both_scored, 3);
+  EXPECT_DOUBLE_EQ(r.learned_mean_kicks_both_scored, 7.0 / 3);
+  EXPECT_DOUBLE_EQ(r.handcoded_mean_kicks_both_scored, 8.0 / 3);
+  EXPECT_TRUE(std::isnan(RatesOf({FieldBlockResult{}}).learned_mean_kicks_both_scored));
+}
+
 TEST(FieldEvalTest, SmallRunIsConsistentDeterministicAndReadsBack) {
   sim::KickContext& ctx = testing::CachedContext();
   KickMdp mdp(ctx, Stand{}, learning::FieldGrid(15, 10));
@@ -52,6 +73,8 @@ TEST(FieldEvalTest, SmallRunIsConsistentDeterministicAndReadsBack) {
     EXPECT_EQ(b.starts, 2);
     EXPECT_LE(b.learned_goals, 2);
     EXPECT_GE(b.learned_kicks_scored, b.learned_goals);
+    EXPECT_LE(b.both_scored, std::min(b.learned_goals, b.handcoded_goals));
+    EXPECT_GE(b.learned_kicks_both, b.both_scored);
     EXPECT_FALSE(b.visited);
     EXPECT_EQ(b.angle_rad, 0.0);  // never visited: straight
   }
