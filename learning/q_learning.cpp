@@ -128,12 +128,12 @@ std::vector<KickRequest> QLearner::ProposeKicks(std::int64_t episode_limit) {
   for (int i = 0; i < config_.batch_size; ++i) {
     QLearnerSlot& s = slots_[i];
     core::Rng& rng = slot_rngs_[i];
-    if (!s.active && next_episode_ < episode_limit) {
+    if (!s.active && counts_.next_episode < episode_limit) {
       // everything about an episode comes from its own stream, so the slot it lands in and the
       // number of workers do not matter for its start
       s = QLearnerSlot{};
       s.active = true;
-      s.episode = next_episode_++;
+      s.episode = counts_.next_episode++;
       rng = core::EpisodeRng(seed_, s.episode);
       // drawn in either order, so the rest of the episode's stream does not depend on it
       const std::size_t pick = rng.UniformInt(start_blocks_.size());
@@ -168,10 +168,10 @@ std::vector<KickRequest> QLearner::PendingKicks() const {
 }
 
 void QLearner::FinishEpisode(QLearnerSlot& slot, bool scored, bool capped, double reward) {
-  ++episodes_completed_;
-  if (scored) ++goals_;
-  if (capped) ++capped_;
-  if (!scored && !capped) ++fails_;
+  ++counts_.episodes_completed;
+  if (scored) ++counts_.goals;
+  if (capped) ++counts_.capped;
+  if (!scored && !capped) ++counts_.fails;
   recent_goals_.push_back(scored ? 1 : 0);
   if (static_cast<int>(recent_goals_.size()) > kRecentWindow) recent_goals_.erase(recent_goals_.begin());
   last_finished_.push_back({slot.episode, slot.start_block, slot.kicks, scored, capped, reward});
@@ -214,7 +214,7 @@ void QLearner::ApplyOutcomes(const std::vector<KickOutcomeLite>& outcomes) {
     t.action = s.pending_action;
     s.pending_action = -1;
     ++s.kicks;
-    ++kicks_;
+    ++counts_.kicks;
     const int next_block =
         o.terminal == KickTerminal::kContinue ? grid_.BlockOf(o.final_x, o.final_y) : -1;
     if (o.terminal == KickTerminal::kGoal) {
@@ -244,7 +244,7 @@ void QLearner::ApplyOutcomes(const std::vector<KickOutcomeLite>& outcomes) {
       }
     }
   }
-  ++rounds_;
+  ++counts_.rounds;
   awaiting_outcomes_ = false;
 }
 
@@ -284,13 +284,7 @@ QLearnerState QLearner::State() const {
   st.num_actions = q_.NumActions();
   st.q = q_.Values();
   st.visits = q_.VisitCounts();
-  st.next_episode = next_episode_;
-  st.episodes_completed = episodes_completed_;
-  st.goals = goals_;
-  st.fails = fails_;
-  st.capped = capped_;
-  st.kicks = kicks_;
-  st.rounds = rounds_;
+  st.counts = counts_;
   st.recent_goals = recent_goals_;
   st.slots = slots_;
   for (std::size_t i = 0; i < slots_.size(); ++i) st.slots[i].rng = slot_rngs_[i].State();
@@ -313,15 +307,16 @@ QLearner QLearner::FromState(const QLearnerState& st) {
                                            ": expected Q values of 0");
     }
   }
-  Require(st.next_episode >= 0 && st.episodes_completed >= 0 && st.goals >= 0 && st.fails >= 0 &&
-              st.capped >= 0 && st.kicks >= 0 && st.rounds >= 0,
+  const QLearnerCounts& c = st.counts;
+  Require(c.next_episode >= 0 && c.episodes_completed >= 0 && c.goals >= 0 && c.fails >= 0 &&
+              c.capped >= 0 && c.kicks >= 0 && c.rounds >= 0,
           where + "counters: expected non-negative values");
-  Require(st.goals + st.fails + st.capped == st.episodes_completed,
+  Require(c.goals + c.fails + c.capped == c.episodes_completed,
           where + "counters: expected goals + fails + capped == episodes_completed");
-  Require(st.episodes_completed <= st.next_episode,
+  Require(c.episodes_completed <= c.next_episode,
           where + "counters: expected episodes_completed <= next_episode");
   Require(st.recent_goals.size() <= static_cast<std::size_t>(kRecentWindow) &&
-              st.recent_goals.size() <= static_cast<std::size_t>(st.episodes_completed),
+              st.recent_goals.size() <= static_cast<std::size_t>(c.episodes_completed),
           where + "recent_goals: expected at most min(100, episodes_completed) entries");
   for (auto g : st.recent_goals) Require(g <= 1, where + "recent_goals: expected 0/1 entries");
   Require(st.slots.size() == static_cast<std::size_t>(st.config.batch_size),
@@ -337,7 +332,7 @@ QLearner QLearner::FromState(const QLearnerState& st) {
       continue;
     }
     ++active;
-    Require(s.episode >= 0 && s.episode < st.next_episode, slot + "episode index out of range");
+    Require(s.episode >= 0 && s.episode < c.next_episode, slot + "episode index out of range");
     Require(l.grid_.IsBlock(s.start_block) && l.grid_.IsBlock(s.state), slot + "expected block indices");
     Require(s.kicks >= 0 && s.kicks < st.config.max_kicks_per_episode,
             slot + "kicks: expected [0, max_kicks_per_episode)");
@@ -352,17 +347,11 @@ QLearner QLearner::FromState(const QLearnerState& st) {
     }
     l.slot_rngs_[i].SetState(s.rng);
   }
-  Require(st.episodes_completed + active == st.next_episode,
+  Require(c.episodes_completed + active == c.next_episode,
           where + "counters: expected episodes_completed + active slots == next_episode");
   Require(!st.awaiting_outcomes || active > 0, where + "awaiting_outcomes with no active slot");
   l.slots_ = st.slots;
-  l.next_episode_ = st.next_episode;
-  l.episodes_completed_ = st.episodes_completed;
-  l.goals_ = st.goals;
-  l.fails_ = st.fails;
-  l.capped_ = st.capped;
-  l.kicks_ = st.kicks;
-  l.rounds_ = st.rounds;
+  l.counts_ = st.counts;
   l.recent_goals_ = st.recent_goals;
   l.awaiting_outcomes_ = st.awaiting_outcomes;
   return l;

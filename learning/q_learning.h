@@ -109,6 +109,18 @@ struct QLearnerSlot {
   core::Rng::StateWords rng{};      // the episode's generator
 };
 
+// the learner's running counts; goals + fails + capped == episodes_completed
+struct QLearnerCounts {
+  std::int64_t next_episode = 0;  // episodes started
+  std::int64_t episodes_completed = 0;
+  std::int64_t goals = 0;
+  std::int64_t fails = 0;
+  std::int64_t capped = 0;  // ended by the kick limit
+  std::int64_t kicks = 0;
+  std::int64_t rounds = 0;  // ProposeKicks rounds
+  bool operator==(const QLearnerCounts&) const = default;
+};
+
 // everything needed to resume bit-identically (a file format is written elsewhere)
 struct QLearnerState {
   QLearnerConfig config;
@@ -122,13 +134,7 @@ struct QLearnerState {
   int num_actions = 0;
   std::vector<double> q;                // row-major by state
   std::vector<std::uint32_t> visits;
-  std::int64_t next_episode = 0;
-  std::int64_t episodes_completed = 0;
-  std::int64_t goals = 0;
-  std::int64_t fails = 0;
-  std::int64_t capped = 0;
-  std::int64_t kicks = 0;
-  std::int64_t rounds = 0;
+  QLearnerCounts counts;
   std::vector<std::uint8_t> recent_goals;  // last <= 100 finished episodes, oldest first, 0/1
   std::vector<QLearnerSlot> slots;         // batch_size entries
   bool awaiting_outcomes = false;
@@ -156,7 +162,7 @@ class QLearner {
   // outcomes in the order of the requests; throws std::invalid_argument on a count mismatch or a
   // non-finite position it needs
   void ApplyOutcomes(const std::vector<KickOutcomeLite>& outcomes);
-  bool Done(std::int64_t total_episodes) const { return episodes_completed_ >= total_episodes; }
+  bool Done(std::int64_t total_episodes) const { return counts_.episodes_completed >= total_episodes; }
 
   // loops ProposeKicks(episodes) / ApplyOutcomes until `episodes` episodes have finished
   void Train(const std::function<KickOutcomeLite(const KickRequest&)>& env, std::int64_t episodes);
@@ -164,13 +170,13 @@ class QLearner {
   const QTable& Table() const { return q_; }
   const FieldGrid& Grid() const { return grid_; }
   const QLearnerConfig& Config() const { return config_; }
-  std::int64_t EpisodesStarted() const { return next_episode_; }
-  std::int64_t EpisodesCompleted() const { return episodes_completed_; }
-  std::int64_t Goals() const { return goals_; }
-  std::int64_t Fails() const { return fails_; }
-  std::int64_t Capped() const { return capped_; }
-  std::int64_t Kicks() const { return kicks_; }
-  std::int64_t Rounds() const { return rounds_; }
+  std::int64_t EpisodesStarted() const { return counts_.next_episode; }
+  std::int64_t EpisodesCompleted() const { return counts_.episodes_completed; }
+  std::int64_t Goals() const { return counts_.goals; }
+  std::int64_t Fails() const { return counts_.fails; }
+  std::int64_t Capped() const { return counts_.capped; }
+  std::int64_t Kicks() const { return counts_.kicks; }
+  std::int64_t Rounds() const { return counts_.rounds; }
   // goal rate over the last <= 100 finished episodes; NaN before the first
   double RecentGoalRate() const;
   // episodes finished by the last ApplyOutcomes, in slot order
@@ -192,13 +198,7 @@ class QLearner {
   QTable q_;
   std::vector<QLearnerSlot> slots_;
   std::vector<core::Rng> slot_rngs_;
-  std::int64_t next_episode_ = 0;
-  std::int64_t episodes_completed_ = 0;
-  std::int64_t goals_ = 0;
-  std::int64_t fails_ = 0;
-  std::int64_t capped_ = 0;
-  std::int64_t kicks_ = 0;
-  std::int64_t rounds_ = 0;
+  QLearnerCounts counts_;
   std::vector<std::uint8_t> recent_goals_;
   bool awaiting_outcomes_ = false;
   std::vector<EpisodeRecord> last_finished_;

@@ -91,13 +91,13 @@ nlohmann::json StateJson(const learning::QLearnerState& s) {
                      {"rng", {sl.rng[0], sl.rng[1], sl.rng[2], sl.rng[3]}}});
   return {{"seed", s.seed},
           {"start_blocks", s.start_blocks},
-          {"next_episode", s.next_episode},
-          {"episodes_completed", s.episodes_completed},
-          {"goals", s.goals},
-          {"fails", s.fails},
-          {"capped", s.capped},
-          {"kicks", s.kicks},
-          {"rounds", s.rounds},
+          {"next_episode", s.counts.next_episode},
+          {"episodes_completed", s.counts.episodes_completed},
+          {"goals", s.counts.goals},
+          {"fails", s.counts.fails},
+          {"capped", s.counts.capped},
+          {"kicks", s.counts.kicks},
+          {"rounds", s.counts.rounds},
           {"recent_goals", s.recent_goals},
           {"slots", slots},
           {"awaiting_outcomes", s.awaiting_outcomes}};
@@ -194,13 +194,13 @@ learning::QLearnerState ReadLearnerState(const std::string& path, const nlohmann
     s.start_blocks.push_back(static_cast<int>(b));
   }
   constexpr std::int64_t kMaxCount = std::int64_t{1} << 62;
-  s.next_episode = p.Integer("next_episode", 0, kMaxCount);
-  s.episodes_completed = p.Integer("episodes_completed", 0, kMaxCount);
-  s.goals = p.Integer("goals", 0, kMaxCount);
-  s.fails = p.Integer("fails", 0, kMaxCount);
-  s.capped = p.Integer("capped", 0, kMaxCount);
-  s.kicks = p.Integer("kicks", 0, kMaxCount);
-  s.rounds = p.Integer("rounds", 0, kMaxCount);
+  s.counts.next_episode = p.Integer("next_episode", 0, kMaxCount);
+  s.counts.episodes_completed = p.Integer("episodes_completed", 0, kMaxCount);
+  s.counts.goals = p.Integer("goals", 0, kMaxCount);
+  s.counts.fails = p.Integer("fails", 0, kMaxCount);
+  s.counts.capped = p.Integer("capped", 0, kMaxCount);
+  s.counts.kicks = p.Integer("kicks", 0, kMaxCount);
+  s.counts.rounds = p.Integer("rounds", 0, kMaxCount);
   for (double g : p.Numbers("recent_goals")) {
     if (g != 0 && g != 1) p.Fail("recent_goals", "expected entries 0 or 1");
     s.recent_goals.push_back(static_cast<std::uint8_t>(g));

@@ -76,13 +76,7 @@ struct Noisy {
 void ExpectSameState(const QLearnerState& a, const QLearnerState& b) {
   EXPECT_EQ(a.q, b.q);
   EXPECT_EQ(a.visits, b.visits);
-  EXPECT_EQ(a.next_episode, b.next_episode);
-  EXPECT_EQ(a.episodes_completed, b.episodes_completed);
-  EXPECT_EQ(a.goals, b.goals);
-  EXPECT_EQ(a.fails, b.fails);
-  EXPECT_EQ(a.capped, b.capped);
-  EXPECT_EQ(a.kicks, b.kicks);
-  EXPECT_EQ(a.rounds, b.rounds);
+  EXPECT_TRUE(a.counts == b.counts);
   EXPECT_EQ(a.recent_goals, b.recent_goals);
   ASSERT_EQ(a.slots.size(), b.slots.size());
   for (std::size_t i = 0; i < a.slots.size(); ++i) {
@@ -399,7 +393,7 @@ TEST(QLearnerTest, CorruptStateIsRejected) {
   s.q.pop_back();
   EXPECT_THROW(QLearner::FromState(s), InputError);
   s = l.State();
-  s.goals += 1;
+  s.counts.goals += 1;
   EXPECT_THROW(QLearner::FromState(s), InputError);
   s = l.State();
   s.slots.pop_back();
