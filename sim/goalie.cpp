@@ -15,11 +15,11 @@ constexpr double kMaxLateralSdM = 0.04;
 
 }  // namespace
 
-GoalieMode ParseGoalieMode(const std::string& text) {
+GoalieMode ParseGoalieMode(const std::string& text, const std::string& what) {
   if (text == "none") return GoalieMode::kNone;
   if (text == "standing") return GoalieMode::kStanding;
   if (text == "diving") return GoalieMode::kDiving;
-  throw core::InputError("--goalie: '" + text + "': expected diving, standing or none");
+  throw core::InputError(what + ": '" + text + "': expected diving, standing or none");
 }
 
 const char* GoalieModeName(GoalieMode mode) {

@@ -24,7 +24,8 @@
 namespace sim {
 
 enum class GoalieMode { kNone, kStanding, kDiving };
-GoalieMode ParseGoalieMode(const std::string& text);  // "none", "standing", "diving"
+// "none", "standing", "diving"; InputError naming `what` (the flag or field the text came from)
+GoalieMode ParseGoalieMode(const std::string& text, const std::string& what);
 const char* GoalieModeName(GoalieMode mode);
 
 struct GoalieSpec {

@@ -76,7 +76,7 @@ void Run(const EvaluateFlags& f) {
   sim::KickContextOptions ctx_opts;
   ctx_opts.skill = policy.stand.skill;
   ctx_opts.wind_up_cache = !f.exact;
-  ctx_opts.goalie = sim::ParseGoalieMode(f.goalie.empty() ? policy.goalie : f.goalie);
+  ctx_opts.goalie = sim::ParseGoalieMode(f.goalie.empty() ? policy.goalie : f.goalie, "--goalie");
   sim::KickContext ctx(ctx_opts);
   std::unique_ptr<ChainLog> chain_log;
   if (f.field) return RunField(f, ctx, ctx_opts, policy);
@@ -89,7 +89,7 @@ void Run(const EvaluateFlags& f) {
                  fingerprint.c_str());
   protocols::KickMdp mdp(ctx, policy.stand, policy.grid);
   protocols::Table3Options o = f.run;
-  o.points = protocols::SelectTable3Points(f.points, mdp.Grid());
+  o.points = protocols::SelectTable3Points(f.points, mdp.Grid(), "--points");
   o.progress = !f.quiet;
   if (chain_log) {
     o.chains_to_show = f.log_chains_per_point;

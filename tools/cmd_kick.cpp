@@ -31,7 +31,7 @@ void Run(const KickOptions& o) {
   const int log_stride = CheckLogFlags(o.log, "--log", sim::PhysicsSpec{}.step_s);
   sim::KickContextOptions ctx_opts;
   ctx_opts.skill = o.skill;
-  ctx_opts.goalie = sim::ParseGoalieMode(o.goalie);
+  ctx_opts.goalie = sim::ParseGoalieMode(o.goalie, "--goalie");
   ctx_opts.wind_up_cache = o.cached;
   const auto ball = CheckKickFlags(o);
   // all input is checked before anything runs or is written

@@ -30,7 +30,7 @@ void Run(const Phase2Flags& f) {
   sim::KickContextOptions ctx_opts;
   ctx_opts.skill = stand.skill;
   ctx_opts.wind_up_cache = !f.exact;
-  ctx_opts.goalie = sim::ParseGoalieMode(f.goalie);
+  ctx_opts.goalie = sim::ParseGoalieMode(f.goalie, "--goalie");
   sim::KickContext ctx(ctx_opts);
   protocols::Phase2Options o = f.run;
   if (f.start_order == "outward") o.learner.start_order = learning::QLearnerConfig::StartOrder::kOutward;

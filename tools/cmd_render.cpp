@@ -132,7 +132,7 @@ void RunKick(const KickRenderOptions& o) {
 
   sim::KickContextOptions ctx_opts;
   ctx_opts.skill = o.skill;
-  ctx_opts.goalie = sim::ParseGoalieMode(o.goalie);
+  ctx_opts.goalie = sim::ParseGoalieMode(o.goalie, "--goalie");
   sim::KickContext ctx(ctx_opts);
   // the same placement error as the first trial of `kicklab kick --seed S`
   sim::KickScenario sc =
@@ -194,7 +194,7 @@ struct PolicyRenderOptions {
 
 void RunPolicy(const PolicyRenderOptions& o) {
   RequirePngPath(o.out);
-  std::string mode = o.goalie.empty() ? "" : sim::GoalieModeName(sim::ParseGoalieMode(o.goalie));
+  std::string mode = o.goalie.empty() ? "" : sim::GoalieModeName(sim::ParseGoalieMode(o.goalie, "--goalie"));
   const protocols::Policy p = protocols::ReadPolicy(o.policy);
   if (mode.empty()) mode = p.goalie;
 

@@ -71,16 +71,16 @@ FieldRates RatesOf(const std::vector<FieldBlockResult>& blocks) {
 
 std::vector<int> RegionBlocks(const learning::FieldGrid& grid, const std::array<double, 4>& r) {
   for (double v : r)
-    if (!std::isfinite(v)) throw core::InputError("--region: expected finite X0,X1,Y0,Y1 (m)");
+    if (!std::isfinite(v)) throw core::InputError("field evaluation: region: expected finite X0,X1,Y0,Y1 (m)");
   if (!(r[0] <= r[1] && r[2] <= r[3]))
-    throw core::InputError("--region: expected X0 <= X1 and Y0 <= Y1");
+    throw core::InputError("field evaluation: region: expected X0 <= X1 and Y0 <= Y1");
   std::vector<int> blocks;
   for (int b = 0; b < grid.NumBlocks(); ++b) {
     const auto c = grid.Centre(b);
     if (c.x() >= r[0] && c.x() <= r[1] && c.y() >= r[2] && c.y() <= r[3]) blocks.push_back(b);
   }
   if (blocks.empty())
-    throw core::InputError("--region: no block centre of the " + learning::GridName(grid) +
+    throw core::InputError("field evaluation: region: no block centre of the " + learning::GridName(grid) +
                            " grid lies in x [" + std::to_string(r[0]) + ", " + std::to_string(r[1]) +
                            "], y [" + std::to_string(r[2]) + ", " + std::to_string(r[3]) + "]");
   return blocks;

@@ -42,7 +42,7 @@ Phase2Result RunPhase2(KickMdp& mdp, const Phase2Options& options) {
   Phase2Options o = options;
   o.learner.sweep_episodes = o.episodes;  // an outward sweep spans the whole run
   learning::ValidateQLearnerConfig(o.learner);
-  const std::vector<int> blocks = ParseBlocks(o.blocks, mdp.Grid());
+  const std::vector<int> blocks = ParseBlocks(o.blocks, mdp.Grid(), "blocks");
   const nlohmann::json config = Phase2Config(o, mdp);
   sim::KickContext& ctx = mdp.Context();
   learning::QLearner learner = o.resume ? ReadLearnerCheckpoint(o.checkpoint, config, o.seed)

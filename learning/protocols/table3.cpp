@@ -44,14 +44,15 @@ int SuccessfulSets(KickMdp& mdp, const learning::FieldGrid& paper, int block, st
 
 }  // namespace
 
-std::vector<TablePoint> SelectTable3Points(const std::string& spec, const learning::FieldGrid& grid) {
+std::vector<TablePoint> SelectTable3Points(const std::string& spec, const learning::FieldGrid& grid,
+                                          const std::string& what) {
   if (spec.empty()) return Table3Points();
   std::vector<TablePoint> points;
-  for (int b : ParseBlocks(spec, grid)) {
+  for (int b : ParseBlocks(spec, grid, what)) {
     bool found = false;
     for (const auto& p : Table3Points())
       if (grid.BlockContaining(p.x, p.y) == b) points.push_back(p), found = true;
-    if (!found) throw core::InputError("--points: expected Table III points (X in 10..13, Y in {0, 2})");
+    if (!found) throw core::InputError(what + ": expected Table III points (X in 10..13, Y in {0, 2})");
   }
   return points;
 }

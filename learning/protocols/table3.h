@@ -59,7 +59,8 @@ struct Table3Report {
 
 // `points` (a "X,Y[;X,Y...]" spec) as Table III points; empty: all 14. InputError unless each
 // is a Table III point
-std::vector<TablePoint> SelectTable3Points(const std::string& spec, const learning::FieldGrid& grid);
+std::vector<TablePoint> SelectTable3Points(const std::string& spec, const learning::FieldGrid& grid,
+                                          const std::string& what);
 
 // the greedy policy `table` from the mdp's stand against the context's goalie
 Table3Report RunTable3(KickMdp& mdp, const learning::QTable& table, const Table3Options& options);

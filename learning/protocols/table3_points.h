@@ -21,6 +21,6 @@ const std::vector<TablePoint>& Table3Points();
 // other than the paper's: the blocks whose centre lies in a point's paper block);
 // InputError naming `what` (the flag or field the spec came from)
 std::vector<int> ParseBlocks(const std::string& spec, const learning::FieldGrid& grid,
-                             const std::string& what = "--blocks");
+                             const std::string& what);
 
 }  // namespace protocols

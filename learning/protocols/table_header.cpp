@@ -27,7 +27,7 @@ sim::KickContextOptions ContextFromConfig(const learning::StrictObject& config) 
   learning::StrictObject c = config;
   sim::KickContextOptions o;
   o.skill = c.String("skill");
-  o.goalie = sim::ParseGoalieMode(c.String("goalie"));
+  o.goalie = sim::ParseGoalieMode(c.String("goalie"), c.File() + ": field " + c.FieldPath("goalie"));
   o.latency_cycles = static_cast<int>(c.Integer("latency_cycles", 0, 10));
   o.wind_up_cache = c.Has("wind_up_cache") && c.Bool("wind_up_cache");
   return o;

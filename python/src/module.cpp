@@ -87,7 +87,7 @@ sim::KickScenario CheckedScenario(double radius, double offset, double angle, do
 sim::GoalieMode Goalie(const std::string& goalie) {
   if (goalie != "none" && goalie != "standing" && goalie != "diving")
     throw core::InputError("goalie: '" + goalie + "': expected none, standing or diving");
-  return sim::ParseGoalieMode(goalie);
+  return sim::ParseGoalieMode(goalie, "goalie");
 }
 
 sim::KickContextOptions ContextOptions(const std::string& skill, const std::string& goalie,
@@ -447,7 +447,7 @@ py::dict Evaluate(const std::string& policy_path, const std::string& goalie,
   sim::KickContext ctx(co);
   protocols::KickMdp mdp(ctx, policy.stand, policy.grid);
   protocols::Table3Options o;
-  o.points = protocols::SelectTable3Points(points, mdp.Grid());
+  o.points = protocols::SelectTable3Points(points, mdp.Grid(), "points");
   o.set_kicks = set_kicks;
   o.test_kicks = test_kicks;
   o.max_kicks = max_kicks;

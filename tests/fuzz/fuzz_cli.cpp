@@ -31,7 +31,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   try {
     const learning::FieldGrid grid;
-    protocols::ParseBlocks(text, grid);
+    protocols::ParseBlocks(text, grid, "--blocks");
   } catch (const core::InputError&) {
   }
   return 0;

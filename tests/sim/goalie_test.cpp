@@ -318,10 +318,10 @@ TEST(GoalieTest, SameSeedSameDecision) {
 }
 
 TEST(GoalieTest, ParsesModes) {
-  EXPECT_EQ(ParseGoalieMode("diving"), GoalieMode::kDiving);
-  EXPECT_EQ(ParseGoalieMode("standing"), GoalieMode::kStanding);
-  EXPECT_EQ(ParseGoalieMode("none"), GoalieMode::kNone);
-  EXPECT_THROW(ParseGoalieMode("Diving"), core::InputError);
+  EXPECT_EQ(ParseGoalieMode("diving", "goalie"), GoalieMode::kDiving);
+  EXPECT_EQ(ParseGoalieMode("standing", "goalie"), GoalieMode::kStanding);
+  EXPECT_EQ(ParseGoalieMode("none", "goalie"), GoalieMode::kNone);
+  EXPECT_THROW(ParseGoalieMode("Diving", "goalie"), core::InputError);
   EXPECT_STREQ(GoalieModeName(GoalieMode::kDiving), "diving");
 }
 

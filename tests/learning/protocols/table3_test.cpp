@@ -15,7 +15,7 @@ TEST(Table3Test, OnePointOfTheGoldenPolicy) {
   const Policy policy = ReadPolicy(testing::Golden("policy.json"));
   KickMdp mdp(testing::CachedContext(sim::GoalieMode::kStanding), policy.stand);
   Table3Options o;
-  o.points = SelectTable3Points("12,0", mdp.Grid());
+  o.points = SelectTable3Points("12,0", mdp.Grid(), "points");
   o.set_kicks = 1;
   o.test_kicks = 2;
   o.max_kicks = 2;
