@@ -4,6 +4,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "sim/goal_boxes.h"
 
 namespace render {
 
@@ -169,22 +170,25 @@ void AddField(Scene& scene, const sim::FieldSpec& field) {
   const Eigen::Vector4f post{0.98f, 0.98f, 0.98f, 1.0f}, wall{0.92f, 0.92f, 0.95f, 0.30f};
   const Eigen::Vector4f net{0.85f, 0.85f, 0.88f, 1.0f};
   auto at = [](double x, double y, double z) { return Eigen::Isometry3d(Eigen::Translation3d(x, y, z)); };
+  // the solid boxes as the physics has them (sim/goal_boxes.h), drawn in the order posts and walls
+  // have always been drawn (the walls are see-through, so the order shows in the pixels)
+  const std::vector<sim::GoalBox> boxes = sim::GoalBoxes(field);
+  const auto add_goal_boxes = [&](double s, bool side_walls, double sy) {
+    for (const sim::GoalBox& b : boxes) {
+      if (b.centre.x() * s < 0 || (b.part == sim::GoalBox::Part::kSideWall) != side_walls) continue;
+      if (side_walls && b.centre.y() * sy < 0) continue;
+      Eigen::Isometry3d X = at(b.centre.x(), b.centre.y(), b.centre.z());
+      if (b.tilt_y_rad != 0) X.rotate(Eigen::AngleAxisd(b.tilt_y_rad, Vector3d::UnitY()));
+      AddBox(scene, X, b.size, wall);
+    }
+  };
   for (double s : {-1.0, 1.0}) {
     for (double sy : {-1.0, 1.0}) {
       AddBox(scene, at(s * (L + t / 2), sy * (gw + t / 2), gh / 2), {t, t, gh}, post);
-      AddBox(scene, at(s * (L + gd / 2), sy * (gw + t / 2), gh / 2), {gd, t, gh}, wall);
+      add_goal_boxes(s, true, sy);
     }
     AddBox(scene, at(s * (L + t / 2), 0, gh + t / 2), {t, 2 * gw + 2 * t, t}, post);
-    if (field.goal_roof) {
-      // 0.7.2+ rectangular goal: upright back wall at the back, roof on top
-      AddBox(scene, at(s * (L + gd - t / 2), 0, gh / 2), {t, 2 * gw, gh}, wall);
-      AddBox(scene, at(s * (L + gd / 2), 0, gh + t / 2), {gd, 2 * gw + 2 * t, t}, wall);
-    } else {
-      // 0.7.0: back wall tilted 30° about y, 0.06 m deeper than the goal centre
-      Eigen::Isometry3d X = at(s * (L + gd / 2 + 0.06), 0, gh / 2);
-      X.rotate(Eigen::AngleAxisd(-s * M_PI / 6, Vector3d::UnitY()));
-      AddBox(scene, X, {t, 2 * gw, gh}, wall);
-    }
+    add_goal_boxes(s, false, 0);
     const double xb = s * (L + gd);
     AddPolyline(scene, {{s * L, gw, gh}, {xb, gw, gh}, {xb, -gw, gh}, {s * L, -gw, gh}}, net, 1.0);
     AddPolyline(scene, {{s * L, gw, 0}, {xb, gw, 0}, {xb, -gw, 0}, {s * L, -gw, 0}}, net, 1.0);

@@ -13,6 +13,7 @@
 
 #include "core/fingerprint.h"
 #include "sim/contact_surfaces.h"
+#include "sim/goal_boxes.h"
 #include "sim/self_collision.h"
 
 namespace sim {
@@ -214,29 +215,17 @@ World::World(std::shared_ptr<const robot_models::RobotModel> model, const FieldS
     dGeomSetPosition(g, x, y, z);
     dGeomSetData(g, o.Info(SurfaceKind::kStatic, -1, -1));
   };
-  const double hl = field_.HalfLength();
-  const double gz = field_.goal_height_m / 2;
-  for (double side : {-1.0, 1.0}) {
-    const double cx = side * (hl + field_.goal_depth_m / 2);
-    const double wall_y = field_.goal_width_m / 2 + field_.post_thickness_m / 2;
-    add_box(field_.goal_depth_m, field_.post_thickness_m, field_.goal_height_m, cx, wall_y, gz);
-    add_box(field_.goal_depth_m, field_.post_thickness_m, field_.goal_height_m, cx, -wall_y, gz);
-    if (field_.goal_roof) {
-      // 0.7.2+ rectangular goal: upright back wall behind the net, roof on top
-      add_box(0.04, field_.goal_width_m, field_.goal_height_m,
-              side * (hl + field_.goal_depth_m - 0.02), 0, gz);
-      add_box(field_.goal_depth_m, field_.goal_width_m + 2 * field_.post_thickness_m, 0.04, cx, 0,
-              field_.goal_height_m + 0.02);
-    } else {
-      // 0.7.0: back wall tilted 30 degrees about y, 0.06 m deeper than the goal centre
-      dGeomID g = dCreateBox(o.space, 0.04, field_.goal_width_m, field_.goal_height_m);
+  for (const GoalBox& b : GoalBoxes(field_)) {
+    dGeomID g = dCreateBox(o.space, b.size.x(), b.size.y(), b.size.z());
+    if (b.tilt_y_rad != 0) {
       dMatrix3 R;
-      dRFromAxisAndAngle(R, 0, 1, 0, side * M_PI / 6);
+      dRFromAxisAndAngle(R, 0, 1, 0, b.tilt_y_rad);
       dGeomSetRotation(g, R);
-      dGeomSetPosition(g, cx + side * 0.06, 0, gz);
-      dGeomSetData(g, o.Info(SurfaceKind::kStatic, -1, -1));
     }
+    dGeomSetPosition(g, b.centre.x(), b.centre.y(), b.centre.z());
+    dGeomSetData(g, o.Info(SurfaceKind::kStatic, -1, -1));
   }
+  const double hl = field_.HalfLength();
   // outer walls: 1 m thick boxes centred on z = 0, a third of the length beyond the goal lines and
   // three quarters of the width beyond the touch lines (spec §2, derived)
   const double wx = hl + field_.length_m / 3 - 0.01, wy = field_.HalfWidth() + 0.75 * field_.width_m;

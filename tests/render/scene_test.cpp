@@ -32,6 +32,16 @@ TEST(SceneTest, FieldHasSimSparkGoals) {
   Scene old;
   AddField(old, f);
   EXPECT_EQ(old.meshes.size(), 12u);
+  // the tilted back walls are drawn as the physics tilts them (sim/goal_boxes.h)
+  int tilted = 0;
+  for (const MeshInstance& m : old.meshes) {
+    if (std::abs(std::abs(m.X_WM.translation().x()) - 15.36) > 1e-9) continue;
+    const double side = m.X_WM.translation().x() > 0 ? 1 : -1;
+    const Eigen::Matrix3d R = Eigen::AngleAxisd(side * M_PI / 6, Vector3d::UnitY()).toRotationMatrix();
+    EXPECT_TRUE(m.X_WM.linear().isApprox(R, 1e-12)) << m.X_WM.linear();
+    ++tilted;
+  }
+  EXPECT_EQ(tilted, 2);
   // grass first, so the lines paint over it
   ASSERT_FALSE(s.flats.empty());
   EXPECT_EQ(s.flats.front().rgba, kGrassColour);
