@@ -51,6 +51,10 @@ nlohmann::json SummaryToJson(const Summary& s) {
   return j;
 }
 
+std::array<double, 2> InPercent(const RateInterval& interval) {
+  return {100.0 * interval.low, 100.0 * interval.high};
+}
+
 RateInterval WilsonInterval(int successes, int trials, double z) {
   if (trials <= 0) return {};
   const double n = trials, p = static_cast<double>(successes) / n, z2 = z * z;

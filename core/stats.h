@@ -1,5 +1,6 @@
 #pragma once
 // Summary statistics for reports (Table II / III figures).
+#include <array>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -25,6 +26,8 @@ struct RateInterval {
   double high = 1.0;
 };
 RateInterval WilsonInterval(int successes, int trials, double z = 1.96);
+// [low, high] in percent, as the reports write rates
+std::array<double, 2> InPercent(const RateInterval& interval);
 
 // {"mean","sd","min","max"}; undefined or non-finite fields are written as null
 void to_json(nlohmann::json& j, const Summary& s);

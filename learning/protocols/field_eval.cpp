@@ -10,6 +10,7 @@
 #include "core/error.h"
 #include "core/progress.h"
 #include "core/seed_streams.h"
+#include "core/stats.h"
 #include "learning/kick_actions.h"
 #include "learning/protocols/policy_file.h"
 #include "learning/table_file.h"
@@ -53,17 +54,17 @@ std::vector<int> FarStarts(const learning::FieldGrid& grid, const std::vector<in
 
 FieldRates RatesOf(const std::vector<FieldBlockResult>& blocks) {
   FieldRates r;
-  int lg = 0, hg = 0, lk = 0, hk = 0, lkb = 0, hkb = 0;
+  int lk = 0, hk = 0, lkb = 0, hkb = 0;  // kicks of the chains that scored; where both scored
   for (const FieldBlockResult& b : blocks) {
     r.starts += b.starts;
-    lg += b.learned_goals, hg += b.handcoded_goals;
+    r.learned_goals += b.learned_goals, r.handcoded_goals += b.handcoded_goals;
     lk += b.learned_kicks_scored, hk += b.handcoded_kicks_scored;
     r.both_scored += b.both_scored, lkb += b.learned_kicks_both, hkb += b.handcoded_kicks_both;
   }
-  r.learned_goal_rate = Percent(lg, r.starts);
-  r.handcoded_goal_rate = Percent(hg, r.starts);
-  r.learned_mean_kicks = MeanOrNaN(lk, lg);
-  r.handcoded_mean_kicks = MeanOrNaN(hk, hg);
+  r.learned_goal_rate = Percent(r.learned_goals, r.starts);
+  r.handcoded_goal_rate = Percent(r.handcoded_goals, r.starts);
+  r.learned_mean_kicks = MeanOrNaN(lk, r.learned_goals);
+  r.handcoded_mean_kicks = MeanOrNaN(hk, r.handcoded_goals);
   r.learned_mean_kicks_both_scored = MeanOrNaN(lkb, r.both_scored);
   r.handcoded_mean_kicks_both_scored = MeanOrNaN(hkb, r.both_scored);
   return r;
@@ -158,6 +159,8 @@ nlohmann::json RatesJson(const FieldRates& r) {
   return {{"starts", r.starts},
           {"learned_goal_rate", r.learned_goal_rate},
           {"handcoded_goal_rate", r.handcoded_goal_rate},
+          {"learned_goal_rate_ci95", core::InPercent(core::WilsonInterval(r.learned_goals, r.starts))},
+          {"handcoded_goal_rate_ci95", core::InPercent(core::WilsonInterval(r.handcoded_goals, r.starts))},
           {"learned_mean_kicks", NumberOrNull(r.learned_mean_kicks)},
           {"handcoded_mean_kicks", NumberOrNull(r.handcoded_mean_kicks)},
           {"both_scored", r.both_scored},

@@ -45,6 +45,7 @@ struct FieldBlockResult {
 // and over the starts where both scored
 struct FieldRates {
   int starts = 0;
+  int learned_goals = 0, handcoded_goals = 0;
   double learned_goal_rate = 0, handcoded_goal_rate = 0;
   double learned_mean_kicks = 0, handcoded_mean_kicks = 0;
   int both_scored = 0;

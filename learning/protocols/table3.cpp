@@ -134,6 +134,8 @@ nlohmann::json Table3Payload(const Table3Report& report) {
                             {"successful_parameter_sets", e.successful_parameter_sets},
                             {"learned_success_rate", e.learned_success_rate},
                             {"handcoded_success_rate", e.handcoded_success_rate},
+                            {"learned_success_rate_ci95", core::InPercent(e.learned_interval)},
+                            {"handcoded_success_rate_ci95", core::InPercent(e.handcoded_interval)},
                             {"kicks", report.options.test_kicks},
                             {"learned_kicks_total", e.learned_kicks_total},
                             {"parameter_set_kicks_total", e.parameter_set_kicks_total},

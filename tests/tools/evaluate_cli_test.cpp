@@ -8,6 +8,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <vector>
 
 #include "tests/tools/cli_test_fixture.h"
 
@@ -49,6 +50,11 @@ TEST_F(EvaluateCli, ReportHoldsTheTable3ContractAndItsMarkdown) {
     EXPECT_GE(rate, 0) << k;
     EXPECT_LE(rate, 100) << k;
     EXPECT_DOUBLE_EQ(rate / 25, std::round(rate / 25)) << k;  // a share of 4 chains
+    const auto ci = e.at(std::string(k) + "_ci95").get<std::vector<double>>();  // Wilson 95 %
+    ASSERT_EQ(ci.size(), 2u) << k;
+    EXPECT_LE(ci[0], rate) << k;
+    EXPECT_GE(ci[1], rate) << k;
+    EXPECT_LT(ci[1] - ci[0], 100) << k;
   }
   EXPECT_FALSE(e.contains("best_angle_success_rate"));  // off unless asked for
   const std::string md = Slurp(P("report.md"));

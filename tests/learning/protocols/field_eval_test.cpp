@@ -86,6 +86,13 @@ TEST(FieldEvalTest, SmallRunIsConsistentDeterministicAndReadsBack) {
   const nlohmann::json payload = FieldEvalPayload(one);
   EXPECT_EQ(FieldEvalPayload(RunFieldEval(mdp, table, o)), payload);
   EXPECT_EQ(payload.at("summary").at("starts"), 4);
+  const nlohmann::json& summary = payload.at("summary");
+  for (const char* k : {"learned_goal_rate", "handcoded_goal_rate"}) {
+    const auto ci = summary.at(std::string(k) + "_ci95").get<std::vector<double>>();  // Wilson 95 %
+    ASSERT_EQ(ci.size(), 2u) << k;
+    EXPECT_LE(ci[0], summary.at(k).get<double>()) << k;
+    EXPECT_GE(ci[1], summary.at(k).get<double>()) << k;
+  }
 
   const std::string path = testing::TempDir("field_eval") + "/report.json";
   const nlohmann::json config = FieldEvalConfig(ContextConfig(ctx.Options()), "p.json", "0", one);
