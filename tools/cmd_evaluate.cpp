@@ -6,14 +6,16 @@
 #include "core/error.h"
 #include "core/atomic_file.h"
 #include "core/number_list.h"
+#include "learning/protocols/chains.h"
 #include "learning/protocols/field_eval.h"
 #include "learning/protocols/policy_file.h"
 #include "learning/protocols/table3.h"
 #include "learning/protocols/table_header.h"
+#include "monitor/kick_logs.h"
 #include "sim/physics_fingerprint.h"
 #include "tools/cli_util.h"
 #include "tools/commands.h"
-#include "tools/monitor_log_cli.h"
+#include "tools/log_flags.h"
 
 namespace tools {
 namespace {
@@ -78,9 +80,9 @@ void Run(const EvaluateFlags& f) {
   ctx_opts.wind_up_cache = !f.exact;
   ctx_opts.goalie = sim::ParseGoalieMode(f.goalie.empty() ? policy.goalie : f.goalie);
   sim::KickContext ctx(ctx_opts);
-  std::unique_ptr<ChainLog> chain_log;
+  std::unique_ptr<monitor::KickLog> chain_log;
   if (f.field) return RunField(f, ctx, ctx_opts, policy);
-  if (!f.log.path.empty()) chain_log = std::make_unique<ChainLog>(ctx, f.log, log_stride);
+  if (!f.log.path.empty()) chain_log = std::make_unique<monitor::KickLog>(ctx, log_stride);
   const std::string fingerprint = sim::PhysicsFingerprint(ctx);
   if (fingerprint != policy.header.physics_fingerprint)
     std::fprintf(stderr, "evaluate: note: %s was learned under physics fingerprint %s, this run is "
@@ -95,14 +97,15 @@ void Run(const EvaluateFlags& f) {
     o.chains_to_show = f.log_chains_per_point;
     o.show_chain = [&](double x, double y, const protocols::AimFn& aim, int max_kicks,
                        const std::function<std::uint64_t(int)>& seed_of_kick) {
-      chain_log->AddChain(policy.stand, x, y, aim, max_kicks, seed_of_kick);
+      protocols::ReplayChain(policy.stand, x, y, aim, max_kicks, seed_of_kick,
+                             [&](const sim::KickScenario& s) { return chain_log->Run(s); });
     };
   }
   const protocols::Table3Report report = protocols::RunTable3(mdp, policy.table, o);
 
   const nlohmann::json config = protocols::Table3Config(
       protocols::ContextConfig(ctx_opts), f.policy, policy.header.physics_fingerprint, o);
-  if (chain_log) chain_log->Write();
+  if (chain_log) chain_log->Write(f.log.path);
   WriteReport(f, ctx, o.seed, config, protocols::Table3Payload(report),
               protocols::Table3Markdown(report, CommandLine()));
 }

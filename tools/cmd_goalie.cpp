@@ -4,12 +4,13 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "monitor/kick_logs.h"
 #include "sim/dive_run.h"
 #include "sim/dive_trial.h"
 #include "sim/server_trace.h"
 #include "tools/cli_util.h"
 #include "tools/commands.h"
-#include "tools/monitor_log_cli.h"
+#include "tools/log_flags.h"
 
 namespace tools {
 namespace {
@@ -49,7 +50,7 @@ void Run(const GoalieOptions& o) {
     ExitStatus() = 1;
   }
   if (!o.csv.empty()) core::WriteFileAtomically(o.csv, sim::DiveCsv(r));
-  if (!o.log.path.empty()) LogDive(*run.world, r, o.log, log_stride);
+  if (!o.log.path.empty()) monitor::LogDive(*run.world, r, o.log.path, log_stride);
   if (!o.trace.empty()) {
     sim::Trace trace = sim::DiveTrace(run, sim::kDiveTraceCyclesBefore);
     trace.comments = {"kicklab goalie --dive " + o.dive + ": " + CommandLine(),

@@ -4,12 +4,13 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "monitor/kick_logs.h"
 #include "sim/kick_context.h"
 #include "sim/kick_placements.h"
 #include "sim/kick_series.h"
 #include "tools/cli_util.h"
 #include "tools/commands.h"
-#include "tools/monitor_log_cli.h"
+#include "tools/log_flags.h"
 
 namespace tools {
 namespace {
@@ -64,8 +65,8 @@ void Run(const KickOptions& o) {
   if (!o.log.path.empty()) {
     const int all = static_cast<int>(scenarios.size());  // --trials, or one per placement
     const int n = o.log_trials > 0 ? std::min(o.log_trials, all) : all;
-    LogKicks(ctx, std::vector<sim::KickScenario>(scenarios.begin(), scenarios.begin() + n), o.log,
-             log_stride);
+    monitor::LogKicks(ctx, std::vector<sim::KickScenario>(scenarios.begin(), scenarios.begin() + n),
+                      o.log.path, log_stride);
   }
   if (o.json) {
     const nlohmann::json j =

@@ -46,6 +46,18 @@ int Goals(const std::vector<Chain>& chains) {
   return goals;
 }
 
+void ReplayChain(const Stand& stand, double x, double y, const AimFn& aim, int max_kicks,
+                 const std::function<std::uint64_t(int)>& seed_of_kick,
+                 const std::function<sim::KickOutcome(const sim::KickScenario&)>& kick) {
+  for (int k = 0; k < max_kicks; ++k) {
+    const learning::KickOutcomeLite lite =
+        ToTransition(kick(ScenarioFor(stand, x, y, aim(x, y), seed_of_kick(k))));
+    x = lite.final_x;
+    y = lite.final_y;
+    if (lite.terminal != learning::KickTerminal::kContinue) break;
+  }
+}
+
 AimFn GreedyAim(const learning::FieldGrid& grid, const learning::QTable& table) {
   return [&grid, &table](double x, double y) {
     const int b = grid.BlockOf(x, y);

@@ -10,6 +10,7 @@
 
 #include "learning/field_grid.h"
 #include "learning/protocols/kick_mdp.h"
+#include "learning/protocols/stand.h"
 #include "learning/q_table.h"
 
 namespace protocols {
@@ -39,6 +40,12 @@ std::uint64_t ChainKickSeed(std::uint64_t seed, int chain, int kick);
 void RunChains(KickMdp& mdp, std::vector<Chain>& chains, const AimFn& aim, int max_kicks,
                std::uint64_t seed, int jobs, bool record = false);
 int Goals(const std::vector<Chain>& chains);
+
+// one chain kicked through `kick` (e.g. a recording monitor::KickLog), each kick from where the
+// last one left the ball, until a goal, a failure or max_kicks
+void ReplayChain(const Stand& stand, double x, double y, const AimFn& aim, int max_kicks,
+                 const std::function<std::uint64_t(int kick)>& seed_of_kick,
+                 const std::function<sim::KickOutcome(const sim::KickScenario&)>& kick);
 
 // the greedy action of `table` in the block of (x, y) on `grid`; off the grid straight at +x
 AimFn GreedyAim(const learning::FieldGrid& grid, const learning::QTable& table);

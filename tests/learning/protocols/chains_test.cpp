@@ -1,0 +1,55 @@
+// ReplayChain, with made-up kicks instead of physics: each kick starts where the last one left the
+// ball, with its aim and seed, and the chain ends on a goal, a failure or its last kick.
+#include <gtest/gtest.h>
+
+#include "learning/protocols/chains.h"
+
+namespace {
+
+struct FakeKicks {
+  std::vector<sim::KickScenario> kicked;
+  sim::KickTerminal last_terminal = sim::KickTerminal::kRest;
+  int goal_at = -1;  // the kick that scores, or none
+  sim::KickOutcome operator()(const sim::KickScenario& s) {
+    kicked.push_back(s);
+    sim::KickOutcome out;
+    out.ball_final = {s.ball.x() + 2, s.ball.y() - 1, 0.04};
+    out.terminal = static_cast<int>(kicked.size()) - 1 == goal_at ? sim::KickTerminal::kGoal : last_terminal;
+    return out;
+  }
+};
+
+void Replay(FakeKicks& fake, int max_kicks) {
+  protocols::Stand stand;
+  stand.radius_m = 0.19;
+  protocols::ReplayChain(stand, 1, 2, [](double x, double y) { return x + 10 * y; }, max_kicks,
+                         [](int kick) { return static_cast<std::uint64_t>(100 + kick); },
+                         [&](const sim::KickScenario& s) { return fake(s); });
+}
+
+TEST(ReplayChain, EachKickStartsWhereTheLastLeftTheBall) {
+  FakeKicks fake;
+  Replay(fake, 3);
+  ASSERT_EQ(fake.kicked.size(), 3u);
+  for (int k = 0; k < 3; ++k) {
+    const sim::KickScenario& s = fake.kicked[k];
+    EXPECT_DOUBLE_EQ(s.ball.x(), 1 + 2 * k);
+    EXPECT_DOUBLE_EQ(s.ball.y(), 2 - k);
+    EXPECT_DOUBLE_EQ(s.kick_angle_rad, s.ball.x() + 10 * s.ball.y());
+    EXPECT_EQ(s.seed, 100u + k);
+    EXPECT_DOUBLE_EQ(s.radius_m, 0.19);
+  }
+}
+
+TEST(ReplayChain, EndsOnAGoalOrAFailure) {
+  FakeKicks goal;
+  goal.goal_at = 1;
+  Replay(goal, 5);
+  EXPECT_EQ(goal.kicked.size(), 2u);
+  FakeKicks out;
+  out.last_terminal = sim::KickTerminal::kOut;
+  Replay(out, 5);
+  EXPECT_EQ(out.kicked.size(), 1u);
+}
+
+}  // namespace
