@@ -7,9 +7,8 @@
 #include <unistd.h>
 
 #include "monitor/kick_logs.h"
-#include "sim/goalie.h"
+#include "sim/dive_run.h"
 #include "sim/kick_context.h"
-#include "sim/scenarios.h"
 #include "tests/monitor/monitor_log_reader.h"
 
 namespace {
@@ -80,16 +79,13 @@ TEST_F(KickLogs, AKickLogWithAGoalieHasBothTeams) {
 }
 
 TEST_F(KickLogs, LogDiveWritesTheRecordedDive) {
-  auto world = sim::MakeDefaultWorld(1);
-  const sim::GoalieSkills skills = sim::LoadGoalieSkills(world->Model());
+  // as `kicklab goalie --log` runs it: the whole trial, from the placement
   sim::DiveTrialOptions opts;
   opts.trace_cycles_before = sim::DiveTrialOptions::kFromPlacement;
-  opts.duration_s = 0.4;
-  opts.reach_times_s = {0.2};
-  const sim::DiveTrialResult r = sim::RunDiveTrial(*world, 0, skills, opts);
-  monitor::LogDive(*world, r, P("dive.log"), 1);
+  const sim::DiveRun run = sim::RunDefaultDive(opts);
+  monitor::LogDive(*run.world, run.result, P("dive.log"), 2);
   const auto lines = monitor_test::ParseLog(monitor::ReadMonitorLog(P("dive.log")));
-  ASSERT_EQ(lines.size(), r.trace.size());
+  ASSERT_EQ(lines.size(), LinesOf(run.result.trace.size(), 2));
   EXPECT_EQ(FullLines(lines).front(), 0);
   EXPECT_EQ(lines[0].Predicate("team_left"), std::vector<std::string>{"goalie"});
   EXPECT_TRUE(lines[0].Predicate("team_right").empty());
