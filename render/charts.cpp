@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "render/camera.h"
+#include "render/chart_text.h"
 #include "render/font.h"
 #include "render/renderer.h"
 #include "render/scene.h"
@@ -31,12 +32,6 @@ void CheckChartSize(const std::string& what, int w, int h) {
 }
 
 int TextScale(int h) { return h >= 400 ? 2 : 1; }
-
-std::string Format(double v, int decimals) {
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*f", decimals, v);
-  return buf;
-}
 
 std::string FormatShort(double v) {
   char buf[64];
@@ -330,7 +325,7 @@ Image RenderFieldMap(const std::vector<FieldMapBlock>& blocks, const std::vector
     }
     const int bar_x = ox + static_cast<int>((bx1 - bx0) * scale) + pad, bar_y0 = oy + line_h, bar_y1 = oy + static_cast<int>((by1 - by0) * scale) - line_h;
     if (panel == 0) DrawColourBar(image, bar_x, bar_y0, bar_x + bar_w, bar_y1, "100%", "50%", "0%", s);
-    else DrawColourBar(image, bar_x, bar_y0, bar_x + bar_w, bar_y1, "1", Format((1.0 + max_kicks) / 2, 1),
+    else DrawColourBar(image, bar_x, bar_y0, bar_x + bar_w, bar_y1, "1", FormatFixed((1.0 + max_kicks) / 2, 1),
                        std::to_string(max_kicks), s);
   }
   return image;
@@ -423,7 +418,7 @@ Image RenderPhase1Map(const std::vector<Phase1Point>& points, const Phase1Bounds
     const Vector2d pr = to_px(r, b.offset_min), po = to_px(b.radius_min, o);
     const int tx = static_cast<int>(std::lround(pr.x())), ty = static_cast<int>(std::lround(po.y()));
     FillRect(image, tx, y1 + 1, tx + s, y1 + 1 + tick, kDimText);
-    const std::string rl = Format(r, r_dec), ol = Format(o, o_dec);
+    const std::string rl = FormatFixed(r, r_dec), ol = FormatFixed(o, o_dec);
     DrawText(image, std::clamp(tx - TextWidth(rl, s) / 2, 0, w - TextWidth(rl, s)), y1 + 1 + tick + pad, rl, kText, s);
     FillRect(image, x0 - 1 - tick, ty, x0 - 1, ty + s, kDimText);
     DrawText(image, x0 - 1 - tick - pad / 2 - TextWidth(ol, s), std::clamp(ty - line_h / 2, 0, h - line_h), ol, kText,
