@@ -74,7 +74,7 @@ add_subdirectory(tests)
 # install: the binary, the data it finds at run time (core/data_path.h: <prefix>/share/kicklab has
 # the source tree's layout), the libraries and their headers (include/kicklab/core/..., ...)
 install(TARGETS kicklab RUNTIME DESTINATION bin)
-install(TARGETS kicklab_core kicklab_robot_models kicklab_sim kicklab_learning kicklab_protocols
+install(TARGETS kicklab_core kicklab_mpi kicklab_robot_models kicklab_sim kicklab_learning kicklab_protocols
                 kicklab_render kicklab_monitor ARCHIVE DESTINATION lib)
 install(FILES robot_models/nao_type4.urdf DESTINATION share/kicklab/robot_models)
 install(DIRECTORY robot_models/meshes robot_models/skills DESTINATION share/kicklab/robot_models)

@@ -40,7 +40,7 @@ std::vector<std::string> RunUnits(int num_units, const UnitWork& work, const Poo
 std::vector<std::string> RunUnitsLocally(int num_units, const UnitWork& work,
                                          const PoolOptions& opts = {});
 
-// Replaces how RunUnits distributes units, e.g. over MPI ranks (tools/mpi_units.h). An empty
+// Replaces how RunUnits distributes units, e.g. over MPI ranks (core/mpi_runner.h). An empty
 // runner restores the local process pool. Not thread-safe; install once at start-up.
 using UnitRunner = std::function<std::vector<std::string>(int num_units, const UnitWork& work,
                                                           const PoolOptions& opts)>;

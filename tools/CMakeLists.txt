@@ -9,12 +9,8 @@ if(NOT SOURCES)
 endif()
 add_executable(kicklab ${SOURCES})
 target_link_libraries(kicklab PRIVATE kicklab_protocols kicklab_sim kicklab_learning kicklab_render
-  kicklab_monitor kicklab_core nlohmann_json::nlohmann_json
+  kicklab_monitor kicklab_mpi kicklab_core nlohmann_json::nlohmann_json
   ${CMAKE_DL_LIBS})
 # osmesa_lazy.cpp defines the GL entry points the renderer uses, so --as-needed drops libOSMesa (and
 # the libLLVM it loads) from the binary's needed libraries; it is dlopened when something renders
 target_link_options(kicklab PRIVATE LINKER:--as-needed)
-if(MPI_CXX_FOUND)
-  target_link_libraries(kicklab PRIVATE MPI::MPI_CXX)
-  target_compile_definitions(kicklab PRIVATE KICKLAB_WITH_MPI=1)
-endif()

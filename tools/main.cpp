@@ -5,8 +5,8 @@
 
 #include "core/error.h"
 #include "core/atomic_file.h"
+#include "core/mpi_runner.h"
 #include "tools/commands.h"
-#include "tools/mpi_units.h"
 
 namespace tools {
 int& ExitStatus() {
@@ -22,15 +22,15 @@ const std::string& CommandLine() { return g_command_line; }
 namespace {
 // under mpirun every rank runs the same command; only rank 0 prints and writes files
 int Finish(int status) {
-  if (status != 0 && tools::MpiSize() > 1) tools::AbortMpi(status);
-  tools::FinalizeMpi();
+  if (status != 0 && core::MpiSize() > 1) core::AbortMpi(status);
+  core::FinalizeMpi();
   return status;
 }
 }  // namespace
 
 int main(int argc, char** argv) {
-  tools::InitMpiIfLaunched(&argc, &argv);
-  if (!tools::IsOutputRank()) {
+  core::InitMpiIfLaunched(&argc, &argv);
+  if (!core::IsOutputRank()) {
     core::SetFileWritesEnabled(false);
     if (!std::freopen("/dev/null", "w", stdout) || !std::freopen("/dev/null", "w", stderr)) return 1;
   }

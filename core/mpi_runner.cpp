@@ -1,4 +1,4 @@
-#include "tools/mpi_units.h"
+#include "core/mpi_runner.h"
 
 #include <cstdlib>
 #include <stdexcept>
@@ -20,7 +20,7 @@
 #include "core/error.h"
 #endif
 
-namespace tools {
+namespace core {
 namespace {
 
 // set by mpirun (Open MPI) or any PMIx launcher; a plain run has neither
@@ -60,8 +60,8 @@ void CheckSame(int value, const char* what) {
                              "); every rank must run the same command");
 }
 
-std::vector<std::string> MpiRunUnits(int num_units, const core::UnitWork& work,
-                                     const core::PoolOptions& opts) {
+std::vector<std::string> MpiRunUnits(int num_units, const UnitWork& work,
+                                     const PoolOptions& opts) {
   // all ranks must make the same calls, or the collectives below would pair up wrongly
   CheckSame(num_units, "the number of work units");
 
@@ -74,7 +74,7 @@ std::vector<std::string> MpiRunUnits(int num_units, const core::UnitWork& work,
     std::string bytes;
     try {
       bytes = work(unit);
-    } catch (const core::InputError& e) {
+    } catch (const InputError& e) {
       status = kBadInput;
       bytes = e.what();
     } catch (const std::exception& e) {
@@ -138,7 +138,7 @@ std::vector<std::string> MpiRunUnits(int num_units, const core::UnitWork& work,
     }
   }
   if (error_unit >= 0) {
-    if (error_status == kBadInput) throw core::InputError(error_text);
+    if (error_status == kBadInput) throw InputError(error_text);
     throw std::runtime_error(error_text);
   }
   for (int unit = 0; unit < num_units; ++unit)
@@ -158,7 +158,7 @@ bool InitMpiIfLaunched(int* argc, char*** argv) {
   MPI_Comm_rank(MPI_COMM_WORLD, &g_rank);
   MPI_Comm_size(MPI_COMM_WORLD, &g_size);
   g_active = true;
-  core::SetUnitRunner(MpiRunUnits);
+  SetUnitRunner(MpiRunUnits);
   return true;
 }
 
@@ -169,7 +169,7 @@ bool IsOutputRank() { return g_rank == 0; }
 
 void FinalizeMpi() {
   if (!g_active) return;
-  core::SetUnitRunner({});
+  SetUnitRunner({});
   int finalized = 0;
   MPI_Finalized(&finalized);
   if (!finalized) MPI_Finalize();
@@ -192,7 +192,7 @@ bool InitMpiIfLaunched(int*, char***) {
     throw std::runtime_error(
         "started by mpirun with " + std::string(size) +
         " ranks, but this kicklab was built without MPI (install libopenmpi-dev and rebuild), "
-        "so every rank would run the whole job; run it without mpirun and use --jobs");
+        "so every rank would run the whole job; run it without mpirun, on one machine's worker pool");
   return false;
 }
 
@@ -205,4 +205,4 @@ void AbortMpi(int) {}
 
 #endif
 
-}  // namespace tools
+}  // namespace core

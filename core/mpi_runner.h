@@ -8,7 +8,10 @@
 //
 // Without KICKLAB_WITH_MPI (or without mpirun) these are cheap no-ops: rank 0 of a world of size 1,
 // and RunUnits keeps its local process pool.
-namespace tools {
+//
+// Its own target, kicklab_mpi, not part of kicklab_core: linking core (the Python module does) must
+// not pull in MPI.
+namespace core {
 
 // Initialises MPI only when launched by mpirun (OMPI_COMM_WORLD_SIZE or PMIX_RANK set), installs
 // the MPI unit runner and returns true; a plain run returns false and never touches MPI.
@@ -28,4 +31,4 @@ void FinalizeMpi();
 // would wait forever in the next collective). Returns normally only when MPI is not active.
 void AbortMpi(int status);
 
-}  // namespace tools
+}  // namespace core
