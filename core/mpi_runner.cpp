@@ -192,7 +192,8 @@ bool InitMpiIfLaunched(int*, char***) {
     throw std::runtime_error(
         "started by mpirun with " + std::string(size) +
         " ranks, but this kicklab was built without MPI (install libopenmpi-dev and rebuild), "
-        "so every rank would run the whole job; run it without mpirun, on one machine's worker pool");
+        "so every rank would run the whole job; run it without mpirun, on one machine's "
+        "worker pool");
   return false;
 }
 
