@@ -1,8 +1,8 @@
 #include "sim/kick_context.h"
 
-#include <cstring>
-#include <stdexcept>
+#include <cstdint>
 
+#include "core/byte_codec.h"
 #include "core/work_pool.h"
 #include "sim/scenarios.h"
 
@@ -31,69 +31,54 @@ KickOutcome KickContext::Run(const KickScenario& scenario) {
   return RunKickEpisode(*world_, setup_, scenario);
 }
 
-namespace {
-template <typename T>
-void Put(std::string* s, const T& v) {
-  s->append(reinterpret_cast<const char*>(&v), sizeof v);
-}
-template <typename T>
-T Get(const std::string& s, std::size_t* at) {
-  if (*at + sizeof(T) > s.size()) throw std::runtime_error("kick outcome record is truncated");
-  T v;
-  std::memcpy(&v, s.data() + *at, sizeof v);
-  *at += sizeof v;
-  return v;
-}
-}  // namespace
-
 std::string EncodeOutcome(const KickOutcome& o) {
-  std::string s;
-  Put(&s, static_cast<int>(o.terminal));
-  for (int i = 0; i < 3; ++i) Put(&s, o.ball_start[i]);
-  for (int i = 0; i < 3; ++i) Put(&s, o.ball_final[i]);
-  Put(&s, o.kick_range_m);
-  Put(&s, o.kick_offset_m);
-  Put(&s, static_cast<char>(o.touched));
-  Put(&s, static_cast<char>(o.fell));
-  Put(&s, static_cast<char>(o.goalie_touched));
-  Put(&s, static_cast<char>(o.goalie_dived));
-  Put(&s, o.time_to_contact_s);
-  Put(&s, o.max_ball_height_m);
-  Put(&s, o.cycles);
-  Put(&s, o.wind_up_resume_cycle);
-  Put(&s, static_cast<char>(o.goalie_settle_cached));
-  Put(&s, o.stand.p_W.x());
-  Put(&s, o.stand.p_W.y());
-  Put(&s, o.stand.heading_rad);
-  Put(&s, static_cast<char>(o.ball_moved));
-  Put(&s, o.ball_moved_s);
-  for (int i = 0; i < 3; ++i) Put(&s, o.launch_velocity_W[i]);
-  return s;
+  core::ByteWriter out;
+  out.Put(static_cast<int>(o.terminal));
+  for (int i = 0; i < 3; ++i) out.Put(o.ball_start[i]);
+  for (int i = 0; i < 3; ++i) out.Put(o.ball_final[i]);
+  out.Put(o.kick_range_m);
+  out.Put(o.kick_offset_m);
+  out.Put(static_cast<char>(o.touched));
+  out.Put(static_cast<char>(o.fell));
+  out.Put(static_cast<char>(o.goalie_touched));
+  out.Put(static_cast<char>(o.goalie_dived));
+  out.Put(o.time_to_contact_s);
+  out.Put(o.max_ball_height_m);
+  out.Put(o.cycles);
+  out.Put(o.wind_up_resume_cycle);
+  out.Put(static_cast<char>(o.goalie_settle_cached));
+  out.Put(o.stand.p_W.x());
+  out.Put(o.stand.p_W.y());
+  out.Put(o.stand.heading_rad);
+  out.Put(static_cast<char>(o.ball_moved));
+  out.Put(o.ball_moved_s);
+  for (int i = 0; i < 3; ++i) out.Put(o.launch_velocity_W[i]);
+  return out.Release();
 }
 
 KickOutcome DecodeOutcome(const std::string& s) {
   KickOutcome o;
-  std::size_t at = 0;
-  o.terminal = static_cast<KickTerminal>(Get<int>(s, &at));
-  for (int i = 0; i < 3; ++i) o.ball_start[i] = Get<double>(s, &at);
-  for (int i = 0; i < 3; ++i) o.ball_final[i] = Get<double>(s, &at);
-  o.kick_range_m = Get<double>(s, &at);
-  o.kick_offset_m = Get<double>(s, &at);
-  o.touched = Get<char>(s, &at);
-  o.fell = Get<char>(s, &at);
-  o.goalie_touched = Get<char>(s, &at);
-  o.goalie_dived = Get<char>(s, &at);
-  o.time_to_contact_s = Get<double>(s, &at);
-  o.max_ball_height_m = Get<double>(s, &at);
-  o.cycles = Get<std::int64_t>(s, &at);
-  o.wind_up_resume_cycle = Get<int>(s, &at);
-  o.goalie_settle_cached = Get<char>(s, &at);
-  o.stand.p_W.x() = Get<double>(s, &at);
-  o.stand.p_W.y() = Get<double>(s, &at);
-  o.stand.heading_rad = Get<double>(s, &at);
-  o.ball_moved = Get<char>(s, &at);
-  o.ball_moved_s = Get<double>(s, &at);
-  for (int i = 0; i < 3; ++i) o.launch_velocity_W[i] = Get<double>(s, &at);
+  core::ByteReader in(s, "kick outcome record");
+  o.terminal = static_cast<KickTerminal>(in.Get<int>());
+  for (int i = 0; i < 3; ++i) o.ball_start[i] = in.Get<double>();
+  for (int i = 0; i < 3; ++i) o.ball_final[i] = in.Get<double>();
+  o.kick_range_m = in.Get<double>();
+  o.kick_offset_m = in.Get<double>();
+  o.touched = in.Get<char>();
+  o.fell = in.Get<char>();
+  o.goalie_touched = in.Get<char>();
+  o.goalie_dived = in.Get<char>();
+  o.time_to_contact_s = in.Get<double>();
+  o.max_ball_height_m = in.Get<double>();
+  o.cycles = in.Get<std::int64_t>();
+  o.wind_up_resume_cycle = in.Get<int>();
+  o.goalie_settle_cached = in.Get<char>();
+  o.stand.p_W.x() = in.Get<double>();
+  o.stand.p_W.y() = in.Get<double>();
+  o.stand.heading_rad = in.Get<double>();
+  o.ball_moved = in.Get<char>();
+  o.ball_moved_s = in.Get<double>();
+  for (int i = 0; i < 3; ++i) o.launch_velocity_W[i] = in.Get<double>();
   return o;
 }
 
