@@ -18,6 +18,7 @@
 #include <thread>
 #include <utility>
 
+#include "core/byte_codec.h"
 #include "core/error.h"
 
 namespace core {
@@ -25,7 +26,7 @@ namespace {
 
 // reply status sent by a worker ahead of the payload
 enum : std::uint8_t { kOk = 0, kFailed = 1, kBadInput = 2 };
-constexpr std::size_t kHeaderBytes = 1 + sizeof(std::uint64_t);
+constexpr std::size_t kHeaderBytes = sizeof(std::uint8_t) + sizeof(std::uint64_t);
 
 struct Reply {
   std::uint8_t status = kOk;
@@ -138,11 +139,10 @@ bool RecvAll(int fd, void* data, std::size_t size) {
       // whatever the unit printed shows up now, not lost at _exit
       std::fflush(stdout);
       std::fflush(stderr);
-      char header[kHeaderBytes];
-      const std::uint64_t size = reply.bytes.size();
-      header[0] = static_cast<char>(reply.status);
-      std::memcpy(header + 1, &size, sizeof size);
-      if (!SendAll(fd, header, sizeof header) ||
+      ByteWriter header;
+      header.Put(reply.status);
+      header.Put(static_cast<std::uint64_t>(reply.bytes.size()));
+      if (!SendAll(fd, header.Bytes().data(), header.Bytes().size()) ||
           !SendAll(fd, reply.bytes.data(), reply.bytes.size()))
         _exit(3);
     }
@@ -199,15 +199,16 @@ struct Worker {
   std::string inbox;   // reply bytes received so far
 };
 
-// takes one whole reply off the front of inbox
+// takes one whole reply off the front of inbox; false while it has only part of one
 bool TakeReply(std::string& inbox, Reply* reply) {
-  if (inbox.size() < kHeaderBytes) return false;
-  std::uint64_t size = 0;
-  std::memcpy(&size, inbox.data() + 1, sizeof size);
-  if (inbox.size() - kHeaderBytes < size) return false;
-  reply->status = static_cast<std::uint8_t>(inbox[0]);
-  reply->bytes = inbox.substr(kHeaderBytes, size);
-  inbox.erase(0, kHeaderBytes + size);
+  ByteReader in(inbox, "worker reply");
+  if (in.Remaining() < kHeaderBytes) return false;
+  const auto status = in.Get<std::uint8_t>();
+  const auto size = in.Get<std::uint64_t>();
+  if (in.Remaining() < size) return false;
+  reply->status = status;
+  reply->bytes = in.GetBytes(size);
+  inbox.erase(0, in.Consumed());
   return true;
 }
 
