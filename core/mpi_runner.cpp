@@ -12,12 +12,12 @@
 
 #include <climits>
 #include <cstdint>
-#include <cstring>
 #include <exception>
 #include <vector>
 
-#include "core/work_pool.h"
+#include "core/byte_codec.h"
 #include "core/error.h"
+#include "core/work_pool.h"
 #endif
 
 namespace core {
@@ -41,13 +41,12 @@ int g_size = 1;
 enum : std::uint8_t { kOk = 0, kFailed = 1, kBadInput = 2 };
 
 // one record per unit this rank ran: [unit i32][status u8][length u64][bytes]
-void AppendRecord(std::string& out, std::int32_t unit, std::uint8_t status,
+void AppendRecord(ByteWriter& out, std::int32_t unit, std::uint8_t status,
                   const std::string& bytes) {
-  const std::uint64_t size = bytes.size();
-  out.append(reinterpret_cast<const char*>(&unit), sizeof unit);
-  out.push_back(static_cast<char>(status));
-  out.append(reinterpret_cast<const char*>(&size), sizeof size);
-  out.append(bytes);
+  out.Put(unit);
+  out.Put(status);
+  out.Put(static_cast<std::uint64_t>(bytes.size()));
+  out.PutBytes(bytes);
 }
 
 void CheckSame(int value, const char* what) {
@@ -66,7 +65,7 @@ std::vector<std::string> MpiRunUnits(int num_units, const UnitWork& work,
   CheckSame(num_units, "the number of work units");
 
   // this rank's share: units rank, rank + size, ...; stop at the first failing unit
-  std::string mine;
+  ByteWriter mine;
   const int own_total = num_units > g_rank ? (num_units - g_rank + g_size - 1) / g_size : 0;
   int own_done = 0;
   for (int unit = g_rank; unit < num_units; unit += g_size) {
@@ -92,8 +91,10 @@ std::vector<std::string> MpiRunUnits(int num_units, const UnitWork& work,
   }
 
   // gather every rank's records to every rank; MPI counts are int, so refuse more than 2 GiB
-  const int my_size = mine.size() > static_cast<std::size_t>(INT_MAX) ? -1
-                                                                       : static_cast<int>(mine.size());
+  const std::string& my_records = mine.Bytes();
+  const int my_size = my_records.size() > static_cast<std::size_t>(INT_MAX)
+                          ? -1
+                          : static_cast<int>(my_records.size());
   std::vector<int> sizes(g_size);
   MPI_Allgather(&my_size, 1, MPI_INT, sizes.data(), 1, MPI_INT, MPI_COMM_WORLD);
   std::vector<int> offsets(g_size);
@@ -105,8 +106,8 @@ std::vector<std::string> MpiRunUnits(int num_units, const UnitWork& work,
     total += sizes[r];
   }
   std::string all(static_cast<std::size_t>(total), '\0');
-  MPI_Allgatherv(mine.data(), my_size, MPI_BYTE, all.data(), sizes.data(), offsets.data(), MPI_BYTE,
-                 MPI_COMM_WORLD);
+  MPI_Allgatherv(my_records.data(), my_size, MPI_BYTE, all.data(), sizes.data(), offsets.data(),
+                 MPI_BYTE, MPI_COMM_WORLD);
 
   // every rank parses the same bytes, so every rank returns or throws alike
   std::vector<std::string> results(num_units);
@@ -114,19 +115,12 @@ std::vector<std::string> MpiRunUnits(int num_units, const UnitWork& work,
   int error_unit = -1;
   std::uint8_t error_status = kOk;
   std::string error_text;
-  constexpr std::size_t kHeader = sizeof(std::int32_t) + 1 + sizeof(std::uint64_t);
-  for (std::size_t p = 0; p < all.size();) {
-    std::int32_t unit = 0;
-    std::uint64_t size = 0;
-    if (all.size() - p < kHeader) throw std::runtime_error("MPI RunUnits: truncated record");
-    std::memcpy(&unit, all.data() + p, sizeof unit);
-    const auto status = static_cast<std::uint8_t>(all[p + sizeof unit]);
-    std::memcpy(&size, all.data() + p + sizeof unit + 1, sizeof size);
-    p += kHeader;
-    if (unit < 0 || unit >= num_units || all.size() - p < size)
-      throw std::runtime_error("MPI RunUnits: malformed record");
-    std::string bytes = all.substr(p, size);
-    p += size;
+  for (ByteReader in(all, "MPI RunUnits: record"); in.Remaining() > 0;) {
+    const auto unit = in.Get<std::int32_t>();
+    const auto status = in.Get<std::uint8_t>();
+    const auto size = in.Get<std::uint64_t>();
+    if (unit < 0 || unit >= num_units) throw std::runtime_error("MPI RunUnits: malformed record");
+    std::string bytes = in.GetBytes(size);
     if (status == kOk) {
       results[unit] = std::move(bytes);
       have[unit] = 1;
