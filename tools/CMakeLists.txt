@@ -1,5 +1,6 @@
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/make_meshes.cpp)
   add_executable(make_meshes make_meshes.cpp)
+  target_link_libraries(make_meshes PRIVATE kicklab_robot_models)
   target_compile_definitions(make_meshes PRIVATE KICKLAB_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 file(GLOB SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
