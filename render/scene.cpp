@@ -4,6 +4,7 @@
 #include <string>
 
 #include "core/error.h"
+#include "robot_models/primitive_meshes.h"
 
 namespace render {
 
@@ -22,6 +23,9 @@ void CheckPositive(double v, const std::string& what) {
   if (!(v > 0) || !std::isfinite(v)) throw InputError(what + " = " + std::to_string(v) + " (expected > 0)");
 }
 
+// not robot_models::UnitBox() (the OBJ file's box): its faces come in another order (+x before -x)
+// and its -x, -y, -z quads are cut along the other diagonal, and either difference alone changes
+// the kick pictures (the translucent goal walls, for one, are blended in drawing order)
 std::shared_ptr<const TriangleMesh> BuildBox() {
   auto mesh = std::make_shared<TriangleMesh>();
   // one face per axis direction; four corners each, counter-clockwise seen from outside
@@ -43,27 +47,6 @@ std::shared_ptr<const TriangleMesh> BuildBox() {
   return mesh;
 }
 
-std::shared_ptr<const TriangleMesh> BuildSphere() {
-  constexpr int kSlices = 24, kStacks = 16;
-  auto mesh = std::make_shared<TriangleMesh>();
-  for (int i = 0; i <= kStacks; ++i) {
-    const double theta = M_PI * i / kStacks;  // from the north pole
-    for (int j = 0; j <= kSlices; ++j) {
-      const double phi = 2 * M_PI * j / kSlices;
-      const Vector3f p(static_cast<float>(std::sin(theta) * std::cos(phi)),
-                       static_cast<float>(std::sin(theta) * std::sin(phi)), static_cast<float>(std::cos(theta)));
-      mesh->positions.push_back(p);
-      mesh->normals.push_back(p);
-    }
-  }
-  for (int i = 0; i < kStacks; ++i)
-    for (int j = 0; j < kSlices; ++j) {
-      const unsigned a = i * (kSlices + 1) + j, b = a + kSlices + 1;
-      for (unsigned k : {a, b, a + 1, a + 1, b, b + 1}) mesh->indices.push_back(k);
-    }
-  return mesh;
-}
-
 }  // namespace
 
 std::shared_ptr<const TriangleMesh> UnitBoxMesh() {
@@ -72,7 +55,9 @@ std::shared_ptr<const TriangleMesh> UnitBoxMesh() {
 }
 
 std::shared_ptr<const TriangleMesh> UnitSphereMesh() {
-  static const std::shared_ptr<const TriangleMesh> sphere = BuildSphere();
+  // the ball as the pictures have always drawn it: 16 stacks x 24 slices, cut kBD
+  static const std::shared_ptr<const TriangleMesh> sphere = std::make_shared<const TriangleMesh>(
+      robot_models::ToTriangleMesh(robot_models::UnitSphere(16, 24, robot_models::QuadSplit::kBD)));
   return sphere;
 }
 

@@ -1,6 +1,7 @@
 #include "robot_models/primitive_meshes.h"
 
 #include <cmath>
+#include <map>
 #include <string>
 
 #include "core/error.h"
@@ -15,7 +16,7 @@ constexpr double kPi = 3.14159265358979323846;
 // pole vertex at each end; normals are given per ring by their polar angle
 PrimitiveMesh Revolution(const std::vector<double>& ring_z, const std::vector<double>& ring_r,
                          const std::vector<double>& ring_polar, double top_z, double bottom_z,
-                         int slices) {
+                         int slices, QuadSplit split) {
   PrimitiveMesh m;
   m.positions.emplace_back(0, 0, top_z);
   m.normals.emplace_back(0, 0, 1);
@@ -39,8 +40,13 @@ PrimitiveMesh Revolution(const std::vector<double>& ring_z, const std::vector<do
     m.triangles.push_back({corner(0), corner(at(0, s)), corner(at(0, s + 1))});
     for (int k = 0; k + 1 < rings; ++k) {
       const int a = at(k, s), b = at(k + 1, s), c = at(k + 1, s + 1), d = at(k, s + 1);
-      m.triangles.push_back({corner(a), corner(b), corner(c)});
-      m.triangles.push_back({corner(a), corner(c), corner(d)});
+      if (split == QuadSplit::kAC) {
+        m.triangles.push_back({corner(a), corner(b), corner(c)});
+        m.triangles.push_back({corner(a), corner(c), corner(d)});
+      } else {
+        m.triangles.push_back({corner(a), corner(b), corner(d)});
+        m.triangles.push_back({corner(d), corner(b), corner(c)});
+      }
     }
     const int a = at(rings - 1, s), d = at(rings - 1, s + 1);
     m.triangles.push_back({corner(bottom), corner(d), corner(a)});
@@ -69,7 +75,7 @@ PrimitiveMesh UnitBox() {
   return m;
 }
 
-PrimitiveMesh UnitSphere(int stacks, int slices) {
+PrimitiveMesh UnitSphere(int stacks, int slices, QuadSplit split) {
   if (stacks < 2 || slices < 3)
     throw core::InputError("unit sphere: " + std::to_string(stacks) + " stacks x " +
                            std::to_string(slices) + " slices (expected >= 2 x >= 3)");
@@ -80,7 +86,7 @@ PrimitiveMesh UnitSphere(int stacks, int slices) {
     r.push_back(std::sin(theta));
     polar.push_back(theta);
   }
-  return Revolution(z, r, polar, 1.0, -1.0, slices);
+  return Revolution(z, r, polar, 1.0, -1.0, slices, split);
 }
 
 PrimitiveMesh Capsule(double radius, double length, int cap_rings, int slices) {
@@ -103,7 +109,22 @@ PrimitiveMesh Capsule(double radius, double length, int cap_rings, int slices) {
     r.push_back(radius * std::sin(theta));
     polar.push_back(theta);
   }
-  return Revolution(z, r, polar, h + radius, -h - radius, slices);
+  return Revolution(z, r, polar, h + radius, -h - radius, slices, QuadSplit::kAC);
+}
+
+TriangleMesh ToTriangleMesh(const PrimitiveMesh& mesh) {
+  TriangleMesh out;
+  std::map<std::pair<int, int>, unsigned> vertex_of;
+  for (const auto& triangle : mesh.triangles)
+    for (const auto& corner : triangle) {
+      auto [it, added] = vertex_of.try_emplace(corner, static_cast<unsigned>(out.positions.size()));
+      if (added) {
+        out.positions.push_back(mesh.positions[corner.first].cast<float>());
+        out.normals.push_back(mesh.normals[corner.second].cast<float>());
+      }
+      out.indices.push_back(it->second);
+    }
+  return out;
 }
 
 }  // namespace robot_models

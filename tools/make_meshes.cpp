@@ -34,7 +34,8 @@ int main(int argc, char** argv) {
     PrimitiveMesh mesh;
   } meshes[] = {
       {"unit_box.obj", "unit box: 1 m cube centred on the origin", UnitBox()},
-      {"unit_sphere.obj", "unit sphere: radius 1 m, 12 stacks x 16 slices", UnitSphere(12, 16)},
+      {"unit_sphere.obj", "unit sphere: radius 1 m, 12 stacks x 16 slices",
+       UnitSphere(12, 16, QuadSplit::kAC)},
       {"neck_capsule.obj",
        "Nao neck capsule: radius 0.015 m, length 0.08 m along z (caps excluded)",
        Capsule(0.015, 0.08, 4, 16)},

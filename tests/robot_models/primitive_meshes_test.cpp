@@ -51,17 +51,28 @@ TEST(PrimitiveMeshesTest, UnitBoxIsAUnitCubeWithFaceNormals) {
 }
 
 TEST(PrimitiveMeshesTest, UnitSphereHasRadiusOneAndSmoothNormals) {
-  for (auto [stacks, slices] : {std::pair{12, 16}, std::pair{16, 24}, std::pair{2, 3}}) {
-    const PrimitiveMesh s = UnitSphere(stacks, slices);
-    EXPECT_EQ(s.positions.size(), size_t(2 + (stacks - 1) * slices));
-    EXPECT_EQ(s.normals.size(), s.positions.size());
-    EXPECT_EQ(s.triangles.size(), size_t(2 * (stacks - 1) * slices));
-    for (size_t i = 0; i < s.positions.size(); ++i) {
-      EXPECT_NEAR(s.positions[i].norm(), 1, 1e-12);
-      EXPECT_NEAR((s.normals[i] - s.positions[i]).norm(), 0, 1e-12);
+  for (QuadSplit split : {QuadSplit::kAC, QuadSplit::kBD}) {
+    for (auto [stacks, slices] : {std::pair{12, 16}, std::pair{16, 24}, std::pair{2, 3}}) {
+      const PrimitiveMesh s = UnitSphere(stacks, slices, split);
+      EXPECT_EQ(s.positions.size(), size_t(2 + (stacks - 1) * slices));
+      EXPECT_EQ(s.normals.size(), s.positions.size());
+      EXPECT_EQ(s.triangles.size(), size_t(2 * (stacks - 1) * slices));
+      for (size_t i = 0; i < s.positions.size(); ++i) {
+        EXPECT_NEAR(s.positions[i].norm(), 1, 1e-12);
+        EXPECT_NEAR((s.normals[i] - s.positions[i]).norm(), 0, 1e-12);
+      }
+      ExpectOutward(s);
     }
-    ExpectOutward(s);
   }
+}
+
+TEST(PrimitiveMeshesTest, QuadSplitChangesOnlyTheTriangles) {
+  const PrimitiveMesh ac = UnitSphere(16, 24, QuadSplit::kAC);
+  const PrimitiveMesh bd = UnitSphere(16, 24, QuadSplit::kBD);
+  EXPECT_EQ(ac.positions, bd.positions);
+  EXPECT_EQ(ac.normals, bd.normals);
+  ASSERT_EQ(ac.triangles.size(), bd.triangles.size());
+  EXPECT_NE(ac.triangles, bd.triangles);
 }
 
 TEST(PrimitiveMeshesTest, CapsuleHasItsRadiusAroundItsSegment) {
@@ -77,10 +88,28 @@ TEST(PrimitiveMeshesTest, CapsuleHasItsRadiusAroundItsSegment) {
 }
 
 TEST(PrimitiveMeshesTest, RefusesTooFewRingsOrSlices) {
-  EXPECT_THROW(UnitSphere(1, 16), core::InputError);
-  EXPECT_THROW(UnitSphere(12, 2), core::InputError);
+  EXPECT_THROW(UnitSphere(1, 16, QuadSplit::kAC), core::InputError);
+  EXPECT_THROW(UnitSphere(12, 2, QuadSplit::kAC), core::InputError);
   EXPECT_THROW(Capsule(0, 0.08, 4, 16), core::InputError);
   EXPECT_THROW(Capsule(0.015, 0.08, 0, 16), core::InputError);
+}
+
+TEST(PrimitiveMeshesTest, ToTriangleMeshGivesOneVertexPerPositionNormalPair) {
+  const TriangleMesh box = ToTriangleMesh(UnitBox());
+  EXPECT_EQ(box.positions.size(), 24u);  // each corner once per face it is on
+  EXPECT_EQ(box.normals.size(), 24u);
+  EXPECT_EQ(box.indices.size(), 36u);
+  const PrimitiveMesh s = UnitSphere(16, 24, QuadSplit::kBD);
+  const TriangleMesh sphere = ToTriangleMesh(s);
+  EXPECT_EQ(sphere.positions.size(), s.positions.size());
+  ASSERT_EQ(sphere.indices.size(), 3 * s.triangles.size());
+  for (size_t t = 0; t < s.triangles.size(); ++t)
+    for (int k = 0; k < 3; ++k) {
+      const auto [p, n] = s.triangles[t][k];
+      const unsigned v = sphere.indices[3 * t + k];
+      EXPECT_EQ(sphere.positions[v], s.positions[p].cast<float>());
+      EXPECT_EQ(sphere.normals[v], s.normals[n].cast<float>());
+    }
 }
 
 std::string ReadFile(const std::string& path) {
@@ -98,7 +127,7 @@ TEST(PrimitiveMeshesTest, CommittedObjFilesAreTheGeneratorsText) {
   EXPECT_EQ(ObjText({"unit box: 1 m cube centred on the origin", tail}, UnitBox()),
             ReadFile(dir + "unit_box.obj"));
   EXPECT_EQ(ObjText({"unit sphere: radius 1 m, 12 stacks x 16 slices", tail},
-                    UnitSphere(12, 16)),
+                    UnitSphere(12, 16, QuadSplit::kAC)),
             ReadFile(dir + "unit_sphere.obj"));
   const std::string neck =
       "Nao neck capsule: radius 0.015 m, length 0.08 m along z (caps excluded)";
