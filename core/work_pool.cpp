@@ -20,18 +20,13 @@
 
 #include "core/byte_codec.h"
 #include "core/error.h"
+#include "core/unit_status.h"
 
 namespace core {
 namespace {
 
-// reply status sent by a worker ahead of the payload
-enum : std::uint8_t { kOk = 0, kFailed = 1, kBadInput = 2 };
-constexpr std::size_t kHeaderBytes = sizeof(std::uint8_t) + sizeof(std::uint64_t);
-
-struct Reply {
-  std::uint8_t status = kOk;
-  std::string bytes;  // the result, or the error message
-};
+// a worker's reply: [status u8][length u64][bytes]
+constexpr std::size_t kHeaderBytes = sizeof(UnitStatus) + sizeof(std::uint64_t);
 
 UnitRunner& InstalledRunner() {
   static UnitRunner runner;
@@ -66,31 +61,12 @@ void CheckArguments(int num_units, const UnitWork& work, const PoolOptions& opts
                                    std::to_string(opts.retries));
 }
 
-// runs one unit and turns an exception into a reply, the same way in every mode
-Reply RunGuarded(const UnitWork& work, int unit) {
-  const std::string prefix = "work unit " + std::to_string(unit) + " threw: ";
-  try {
-    return {kOk, work(unit)};
-  } catch (const core::InputError& e) {
-    return {kBadInput, e.what()};
-  } catch (const std::exception& e) {
-    return {kFailed, prefix + e.what()};
-  } catch (...) {
-    return {kFailed, prefix + "an exception not derived from std::exception"};
-  }
-}
-
-[[noreturn]] void ThrowReply(const Reply& reply) {
-  if (reply.status == kBadInput) throw core::InputError(reply.bytes);
-  throw std::runtime_error(reply.bytes);
-}
-
 std::vector<std::string> RunSequentially(int num_units, const UnitWork& work,
                                          const PoolOptions& opts) {
   std::vector<std::string> results(num_units);
   for (int unit = 0; unit < num_units; ++unit) {
-    Reply reply = RunGuarded(work, unit);
-    if (reply.status != kOk) ThrowReply(reply);
+    UnitReply reply = RunUnitGuarded(work, unit);
+    if (reply.status != UnitStatus::kOk) ThrowUnitError(reply);
     results[unit] = std::move(reply.bytes);
     if (opts.on_progress) opts.on_progress(unit + 1, num_units);
   }
@@ -135,7 +111,7 @@ bool RecvAll(int fd, void* data, std::size_t size) {
     for (;;) {
       std::int32_t unit = 0;
       if (!RecvAll(fd, &unit, sizeof unit)) _exit(0);
-      const Reply reply = RunGuarded(work, unit);
+      const UnitReply reply = RunUnitGuarded(work, unit);
       // whatever the unit printed shows up now, not lost at _exit
       std::fflush(stdout);
       std::fflush(stderr);
@@ -200,10 +176,10 @@ struct Worker {
 };
 
 // takes one whole reply off the front of inbox; false while it has only part of one
-bool TakeReply(std::string& inbox, Reply* reply) {
+bool TakeReply(std::string& inbox, UnitReply* reply) {
   ByteReader in(inbox, "worker reply");
   if (in.Remaining() < kHeaderBytes) return false;
-  const auto status = in.Get<std::uint8_t>();
+  const auto status = in.Get<UnitStatus>();
   const auto size = in.Get<std::uint64_t>();
   if (in.Remaining() < size) return false;
   reply->status = status;
@@ -339,12 +315,12 @@ std::vector<std::string> RunForked(int num_units, const UnitWork& work, const Po
       if (got < 0 && errno == EINTR) continue;
       if (got > 0) {
         w.inbox.append(buffer, static_cast<std::size_t>(got));
-        Reply reply;
+        UnitReply reply;
         while (TakeReply(w.inbox, &reply)) {
-          if (w.unit < 0 || reply.status > kBadInput)
+          if (w.unit < 0 || reply.status > UnitStatus::kBadInput)
             throw std::runtime_error("RunUnits: worker process " + std::to_string(w.pid) +
                                      " sent a malformed reply");
-          if (reply.status != kOk) ThrowReply(reply);
+          if (reply.status != UnitStatus::kOk) ThrowUnitError(reply);
           results[w.unit] = std::move(reply.bytes);
           w.unit = -1;
           ++done;
