@@ -12,11 +12,10 @@
 
 #include <climits>
 #include <cstdint>
-#include <exception>
 #include <vector>
 
 #include "core/byte_codec.h"
-#include "core/error.h"
+#include "core/unit_status.h"
 #include "core/work_pool.h"
 #endif
 
@@ -37,16 +36,12 @@ bool g_active = false;
 int g_rank = 0;
 int g_size = 1;
 
-// record status, as in the local pool: ok, failed (runtime_error), bad input (InputError)
-enum : std::uint8_t { kOk = 0, kFailed = 1, kBadInput = 2 };
-
 // one record per unit this rank ran: [unit i32][status u8][length u64][bytes]
-void AppendRecord(ByteWriter& out, std::int32_t unit, std::uint8_t status,
-                  const std::string& bytes) {
+void AppendRecord(ByteWriter& out, std::int32_t unit, const UnitReply& reply) {
   out.Put(unit);
-  out.Put(status);
-  out.Put(static_cast<std::uint64_t>(bytes.size()));
-  out.PutBytes(bytes);
+  out.Put(reply.status);
+  out.Put(static_cast<std::uint64_t>(reply.bytes.size()));
+  out.PutBytes(reply.bytes);
 }
 
 void CheckSame(int value, const char* what) {
@@ -69,23 +64,9 @@ std::vector<std::string> MpiRunUnits(int num_units, const UnitWork& work,
   const int own_total = num_units > g_rank ? (num_units - g_rank + g_size - 1) / g_size : 0;
   int own_done = 0;
   for (int unit = g_rank; unit < num_units; unit += g_size) {
-    std::uint8_t status = kOk;
-    std::string bytes;
-    try {
-      bytes = work(unit);
-    } catch (const InputError& e) {
-      status = kBadInput;
-      bytes = e.what();
-    } catch (const std::exception& e) {
-      status = kFailed;
-      bytes = "work unit " + std::to_string(unit) + " threw: " + e.what();
-    } catch (...) {
-      status = kFailed;
-      bytes = "work unit " + std::to_string(unit) +
-              " threw: an exception not derived from std::exception";
-    }
-    AppendRecord(mine, unit, status, bytes);
-    if (status != kOk) break;
+    const UnitReply reply = RunUnitGuarded(work, unit);
+    AppendRecord(mine, unit, reply);
+    if (reply.status != UnitStatus::kOk) break;
     // under MPI the progress is this rank's share: (its units done, its units)
     if (opts.on_progress) opts.on_progress(++own_done, own_total);
   }
@@ -113,28 +94,23 @@ std::vector<std::string> MpiRunUnits(int num_units, const UnitWork& work,
   std::vector<std::string> results(num_units);
   std::vector<char> have(num_units, 0);
   int error_unit = -1;
-  std::uint8_t error_status = kOk;
-  std::string error_text;
+  UnitReply error;
   for (ByteReader in(all, "MPI RunUnits: record"); in.Remaining() > 0;) {
     const auto unit = in.Get<std::int32_t>();
-    const auto status = in.Get<std::uint8_t>();
+    const auto status = in.Get<UnitStatus>();
     const auto size = in.Get<std::uint64_t>();
     if (unit < 0 || unit >= num_units) throw std::runtime_error("MPI RunUnits: malformed record");
     std::string bytes = in.GetBytes(size);
-    if (status == kOk) {
+    if (status == UnitStatus::kOk) {
       results[unit] = std::move(bytes);
       have[unit] = 1;
     } else if (error_unit < 0 || unit < error_unit) {
       // report the lowest failing unit, the same one on every rank
       error_unit = unit;
-      error_status = status;
-      error_text = std::move(bytes);
+      error = {status, std::move(bytes)};
     }
   }
-  if (error_unit >= 0) {
-    if (error_status == kBadInput) throw InputError(error_text);
-    throw std::runtime_error(error_text);
-  }
+  if (error_unit >= 0) ThrowUnitError(error);
   for (int unit = 0; unit < num_units; ++unit)
     if (!have[unit])
       throw std::runtime_error("MPI RunUnits: no result for work unit " + std::to_string(unit));
