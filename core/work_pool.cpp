@@ -18,19 +18,15 @@
 #include <thread>
 #include <utility>
 
+#include "core/byte_codec.h"
 #include "core/error.h"
+#include "core/unit_status.h"
 
 namespace core {
 namespace {
 
-// reply status sent by a worker ahead of the payload
-enum : std::uint8_t { kOk = 0, kFailed = 1, kBadInput = 2 };
-constexpr std::size_t kHeaderBytes = 1 + sizeof(std::uint64_t);
-
-struct Reply {
-  std::uint8_t status = kOk;
-  std::string bytes;  // the result, or the error message
-};
+// a worker's reply: [status u8][length u64][bytes]
+constexpr std::size_t kHeaderBytes = sizeof(UnitStatus) + sizeof(std::uint64_t);
 
 UnitRunner& InstalledRunner() {
   static UnitRunner runner;
@@ -65,31 +61,12 @@ void CheckArguments(int num_units, const UnitWork& work, const PoolOptions& opts
                                    std::to_string(opts.retries));
 }
 
-// runs one unit and turns an exception into a reply, the same way in every mode
-Reply RunGuarded(const UnitWork& work, int unit) {
-  const std::string prefix = "work unit " + std::to_string(unit) + " threw: ";
-  try {
-    return {kOk, work(unit)};
-  } catch (const core::InputError& e) {
-    return {kBadInput, e.what()};
-  } catch (const std::exception& e) {
-    return {kFailed, prefix + e.what()};
-  } catch (...) {
-    return {kFailed, prefix + "an exception not derived from std::exception"};
-  }
-}
-
-[[noreturn]] void ThrowReply(const Reply& reply) {
-  if (reply.status == kBadInput) throw core::InputError(reply.bytes);
-  throw std::runtime_error(reply.bytes);
-}
-
 std::vector<std::string> RunSequentially(int num_units, const UnitWork& work,
                                          const PoolOptions& opts) {
   std::vector<std::string> results(num_units);
   for (int unit = 0; unit < num_units; ++unit) {
-    Reply reply = RunGuarded(work, unit);
-    if (reply.status != kOk) ThrowReply(reply);
+    UnitReply reply = RunUnitGuarded(work, unit);
+    if (reply.status != UnitStatus::kOk) ThrowUnitError(reply);
     results[unit] = std::move(reply.bytes);
     if (opts.on_progress) opts.on_progress(unit + 1, num_units);
   }
@@ -134,15 +111,14 @@ bool RecvAll(int fd, void* data, std::size_t size) {
     for (;;) {
       std::int32_t unit = 0;
       if (!RecvAll(fd, &unit, sizeof unit)) _exit(0);
-      const Reply reply = RunGuarded(work, unit);
+      const UnitReply reply = RunUnitGuarded(work, unit);
       // whatever the unit printed shows up now, not lost at _exit
       std::fflush(stdout);
       std::fflush(stderr);
-      char header[kHeaderBytes];
-      const std::uint64_t size = reply.bytes.size();
-      header[0] = static_cast<char>(reply.status);
-      std::memcpy(header + 1, &size, sizeof size);
-      if (!SendAll(fd, header, sizeof header) ||
+      ByteWriter header;
+      header.Put(reply.status);
+      header.Put(static_cast<std::uint64_t>(reply.bytes.size()));
+      if (!SendAll(fd, header.Bytes().data(), header.Bytes().size()) ||
           !SendAll(fd, reply.bytes.data(), reply.bytes.size()))
         _exit(3);
     }
@@ -199,15 +175,16 @@ struct Worker {
   std::string inbox;   // reply bytes received so far
 };
 
-// takes one whole reply off the front of inbox
-bool TakeReply(std::string& inbox, Reply* reply) {
-  if (inbox.size() < kHeaderBytes) return false;
-  std::uint64_t size = 0;
-  std::memcpy(&size, inbox.data() + 1, sizeof size);
-  if (inbox.size() - kHeaderBytes < size) return false;
-  reply->status = static_cast<std::uint8_t>(inbox[0]);
-  reply->bytes = inbox.substr(kHeaderBytes, size);
-  inbox.erase(0, kHeaderBytes + size);
+// takes one whole reply off the front of inbox; false while it has only part of one
+bool TakeReply(std::string& inbox, UnitReply* reply) {
+  ByteReader in(inbox, "worker reply");
+  if (in.Remaining() < kHeaderBytes) return false;
+  const auto status = in.Get<UnitStatus>();
+  const auto size = in.Get<std::uint64_t>();
+  if (in.Remaining() < size) return false;
+  reply->status = status;
+  reply->bytes = in.GetBytes(size);
+  inbox.erase(0, in.Consumed());
   return true;
 }
 
@@ -338,12 +315,12 @@ std::vector<std::string> RunForked(int num_units, const UnitWork& work, const Po
       if (got < 0 && errno == EINTR) continue;
       if (got > 0) {
         w.inbox.append(buffer, static_cast<std::size_t>(got));
-        Reply reply;
+        UnitReply reply;
         while (TakeReply(w.inbox, &reply)) {
-          if (w.unit < 0 || reply.status > kBadInput)
+          if (w.unit < 0 || reply.status > UnitStatus::kBadInput)
             throw std::runtime_error("RunUnits: worker process " + std::to_string(w.pid) +
                                      " sent a malformed reply");
-          if (reply.status != kOk) ThrowReply(reply);
+          if (reply.status != UnitStatus::kOk) ThrowUnitError(reply);
           results[w.unit] = std::move(reply.bytes);
           w.unit = -1;
           ++done;

@@ -1,4 +1,4 @@
-#include "tools/mpi_units.h"
+#include "core/mpi_runner.h"
 
 #include <cstdlib>
 #include <stdexcept>
@@ -12,15 +12,14 @@
 
 #include <climits>
 #include <cstdint>
-#include <cstring>
-#include <exception>
 #include <vector>
 
+#include "core/byte_codec.h"
+#include "core/unit_status.h"
 #include "core/work_pool.h"
-#include "core/error.h"
 #endif
 
-namespace tools {
+namespace core {
 namespace {
 
 // set by mpirun (Open MPI) or any PMIx launcher; a plain run has neither
@@ -37,17 +36,12 @@ bool g_active = false;
 int g_rank = 0;
 int g_size = 1;
 
-// record status, as in the local pool: ok, failed (runtime_error), bad input (InputError)
-enum : std::uint8_t { kOk = 0, kFailed = 1, kBadInput = 2 };
-
 // one record per unit this rank ran: [unit i32][status u8][length u64][bytes]
-void AppendRecord(std::string& out, std::int32_t unit, std::uint8_t status,
-                  const std::string& bytes) {
-  const std::uint64_t size = bytes.size();
-  out.append(reinterpret_cast<const char*>(&unit), sizeof unit);
-  out.push_back(static_cast<char>(status));
-  out.append(reinterpret_cast<const char*>(&size), sizeof size);
-  out.append(bytes);
+void AppendRecord(ByteWriter& out, std::int32_t unit, const UnitReply& reply) {
+  out.Put(unit);
+  out.Put(reply.status);
+  out.Put(static_cast<std::uint64_t>(reply.bytes.size()));
+  out.PutBytes(reply.bytes);
 }
 
 void CheckSame(int value, const char* what) {
@@ -60,40 +54,28 @@ void CheckSame(int value, const char* what) {
                              "); every rank must run the same command");
 }
 
-std::vector<std::string> MpiRunUnits(int num_units, const core::UnitWork& work,
-                                     const core::PoolOptions& opts) {
+std::vector<std::string> MpiRunUnits(int num_units, const UnitWork& work,
+                                     const PoolOptions& opts) {
   // all ranks must make the same calls, or the collectives below would pair up wrongly
   CheckSame(num_units, "the number of work units");
 
   // this rank's share: units rank, rank + size, ...; stop at the first failing unit
-  std::string mine;
+  ByteWriter mine;
   const int own_total = num_units > g_rank ? (num_units - g_rank + g_size - 1) / g_size : 0;
   int own_done = 0;
   for (int unit = g_rank; unit < num_units; unit += g_size) {
-    std::uint8_t status = kOk;
-    std::string bytes;
-    try {
-      bytes = work(unit);
-    } catch (const core::InputError& e) {
-      status = kBadInput;
-      bytes = e.what();
-    } catch (const std::exception& e) {
-      status = kFailed;
-      bytes = "work unit " + std::to_string(unit) + " threw: " + e.what();
-    } catch (...) {
-      status = kFailed;
-      bytes = "work unit " + std::to_string(unit) +
-              " threw: an exception not derived from std::exception";
-    }
-    AppendRecord(mine, unit, status, bytes);
-    if (status != kOk) break;
+    const UnitReply reply = RunUnitGuarded(work, unit);
+    AppendRecord(mine, unit, reply);
+    if (reply.status != UnitStatus::kOk) break;
     // under MPI the progress is this rank's share: (its units done, its units)
     if (opts.on_progress) opts.on_progress(++own_done, own_total);
   }
 
   // gather every rank's records to every rank; MPI counts are int, so refuse more than 2 GiB
-  const int my_size = mine.size() > static_cast<std::size_t>(INT_MAX) ? -1
-                                                                       : static_cast<int>(mine.size());
+  const std::string& my_records = mine.Bytes();
+  const int my_size = my_records.size() > static_cast<std::size_t>(INT_MAX)
+                          ? -1
+                          : static_cast<int>(my_records.size());
   std::vector<int> sizes(g_size);
   MPI_Allgather(&my_size, 1, MPI_INT, sizes.data(), 1, MPI_INT, MPI_COMM_WORLD);
   std::vector<int> offsets(g_size);
@@ -105,42 +87,30 @@ std::vector<std::string> MpiRunUnits(int num_units, const core::UnitWork& work,
     total += sizes[r];
   }
   std::string all(static_cast<std::size_t>(total), '\0');
-  MPI_Allgatherv(mine.data(), my_size, MPI_BYTE, all.data(), sizes.data(), offsets.data(), MPI_BYTE,
-                 MPI_COMM_WORLD);
+  MPI_Allgatherv(my_records.data(), my_size, MPI_BYTE, all.data(), sizes.data(), offsets.data(),
+                 MPI_BYTE, MPI_COMM_WORLD);
 
   // every rank parses the same bytes, so every rank returns or throws alike
   std::vector<std::string> results(num_units);
   std::vector<char> have(num_units, 0);
   int error_unit = -1;
-  std::uint8_t error_status = kOk;
-  std::string error_text;
-  constexpr std::size_t kHeader = sizeof(std::int32_t) + 1 + sizeof(std::uint64_t);
-  for (std::size_t p = 0; p < all.size();) {
-    std::int32_t unit = 0;
-    std::uint64_t size = 0;
-    if (all.size() - p < kHeader) throw std::runtime_error("MPI RunUnits: truncated record");
-    std::memcpy(&unit, all.data() + p, sizeof unit);
-    const auto status = static_cast<std::uint8_t>(all[p + sizeof unit]);
-    std::memcpy(&size, all.data() + p + sizeof unit + 1, sizeof size);
-    p += kHeader;
-    if (unit < 0 || unit >= num_units || all.size() - p < size)
-      throw std::runtime_error("MPI RunUnits: malformed record");
-    std::string bytes = all.substr(p, size);
-    p += size;
-    if (status == kOk) {
+  UnitReply error;
+  for (ByteReader in(all, "MPI RunUnits: record"); in.Remaining() > 0;) {
+    const auto unit = in.Get<std::int32_t>();
+    const auto status = in.Get<UnitStatus>();
+    const auto size = in.Get<std::uint64_t>();
+    if (unit < 0 || unit >= num_units) throw std::runtime_error("MPI RunUnits: malformed record");
+    std::string bytes = in.GetBytes(size);
+    if (status == UnitStatus::kOk) {
       results[unit] = std::move(bytes);
       have[unit] = 1;
     } else if (error_unit < 0 || unit < error_unit) {
       // report the lowest failing unit, the same one on every rank
       error_unit = unit;
-      error_status = status;
-      error_text = std::move(bytes);
+      error = {status, std::move(bytes)};
     }
   }
-  if (error_unit >= 0) {
-    if (error_status == kBadInput) throw core::InputError(error_text);
-    throw std::runtime_error(error_text);
-  }
+  if (error_unit >= 0) ThrowUnitError(error);
   for (int unit = 0; unit < num_units; ++unit)
     if (!have[unit])
       throw std::runtime_error("MPI RunUnits: no result for work unit " + std::to_string(unit));
@@ -158,7 +128,7 @@ bool InitMpiIfLaunched(int* argc, char*** argv) {
   MPI_Comm_rank(MPI_COMM_WORLD, &g_rank);
   MPI_Comm_size(MPI_COMM_WORLD, &g_size);
   g_active = true;
-  core::SetUnitRunner(MpiRunUnits);
+  SetUnitRunner(MpiRunUnits);
   return true;
 }
 
@@ -169,7 +139,7 @@ bool IsOutputRank() { return g_rank == 0; }
 
 void FinalizeMpi() {
   if (!g_active) return;
-  core::SetUnitRunner({});
+  SetUnitRunner({});
   int finalized = 0;
   MPI_Finalized(&finalized);
   if (!finalized) MPI_Finalize();
@@ -192,7 +162,8 @@ bool InitMpiIfLaunched(int*, char***) {
     throw std::runtime_error(
         "started by mpirun with " + std::string(size) +
         " ranks, but this kicklab was built without MPI (install libopenmpi-dev and rebuild), "
-        "so every rank would run the whole job; run it without mpirun and use --jobs");
+        "so every rank would run the whole job; run it without mpirun, on one machine's "
+        "worker pool");
   return false;
 }
 
@@ -205,4 +176,4 @@ void AbortMpi(int) {}
 
 #endif
 
-}  // namespace tools
+}  // namespace core
