@@ -54,7 +54,7 @@ void CheckArguments(int num_units, const UnitWork& work, const PoolOptions& opts
                                                  std::to_string(num_units));
   if (!work) throw std::invalid_argument("RunUnits: work is empty");
   if (opts.jobs < 0)
-    throw core::InputError("jobs (--jobs): expected >= 0 (0 = all online cores), got " +
+    throw core::InputError("jobs: expected >= 0 (0 = all online cores), got " +
                                    std::to_string(opts.jobs));
   if (opts.retries < 0)
     throw core::InputError("PoolOptions.retries: expected >= 0, got " +

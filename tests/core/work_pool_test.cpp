@@ -295,7 +295,7 @@ TEST(WorkPoolTest, BadOptionsAreInputErrors) {
     RunUnits(3, UnitBytes, opts);
     FAIL() << "expected a throw";
   } catch (const core::InputError& e) {
-    EXPECT_NE(std::string(e.what()).find("--jobs"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("jobs: expected >= 0"), std::string::npos) << e.what();
   }
   opts.jobs = 2;
   opts.retries = -1;
