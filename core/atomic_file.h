@@ -16,7 +16,9 @@ void WriteFileAtomically(const std::string& path, std::string_view bytes,
                          const BeforeRenameHook& before_rename = {});
 
 // Under MPI every rank runs the same command; only the output rank writes. With writes disabled,
-// WriteFileAtomically (and the table writers built on it) do nothing.
+// WriteFileAtomically (and the table writers built on it) do nothing. A switch of the process, not
+// an object handed to every writer, because being the output rank is a property of the process: an
+// MPI rank is one, and main sets the switch once, right after MPI starts.
 void SetFileWritesEnabled(bool enabled);
 bool FileWritesEnabled();
 
