@@ -1,6 +1,14 @@
 #include "sim/agent_link.h"
 
+#include <cmath>
+#include <numbers>
+
 namespace sim {
+
+double PerceivedJointAngleRad(double angle_rad) {
+  const float deg = static_cast<float>(angle_rad * (180.0 / std::numbers::pi));
+  return std::round(static_cast<double>(deg) * 100.0) / 100.0 * (std::numbers::pi / 180.0);
+}
 
 AgentLink::AgentLink(const robot_models::RobotModel& model, int robot, int latency_cycles)
     : controller_(model), robot_(robot), latency_(latency_cycles) {
@@ -39,7 +47,9 @@ void AgentLink::Drive(World& world, const SkillCycle& cycle) {
 
 void AgentLink::DriveTargets(World& world, const std::vector<double>& targets_rad,
                              const std::vector<double>& scales) {
-  Send(world, controller_.Command(world.JointAngles(robot_), targets_rad, scales));
+  std::vector<double> angles = world.JointAngles(robot_);
+  for (double& a : angles) a = PerceivedJointAngleRad(a);
+  Send(world, controller_.Command(angles, targets_rad, scales));
 }
 
 AgentLinkState AgentLink::State() const {

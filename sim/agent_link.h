@@ -19,6 +19,11 @@ namespace sim {
 // placement, without a step of their own: cycle k from the state after k - this many steps.
 constexpr int kSkillCyclesAtPlacement = 1;
 
+// The joint angle an agent reads: rcssserver3d's hinge perceptor sends the angle as a float in
+// degrees, and its S-expression writer prints every float with two decimals (sexpparser.cpp).
+// The controller's error comes from that number, and a kick's outcome depends on it (issue 12).
+double PerceivedJointAngleRad(double angle_rad);
+
 // what an AgentLink carries from one cycle to the next
 struct AgentLinkState {
   std::vector<double> targets_rad, err_prev_deg, pending;

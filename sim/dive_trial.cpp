@@ -78,6 +78,7 @@ DiveTrialResult RunDiveTrial(World& world, int robot, const GoalieSkills& skills
       sign * Eigen::Vector2d(-std::sin(options.heading_rad), std::cos(options.heading_rad));
 
   DiveTrialResult out;
+  // beam semantics, as the goalie's (goalie.cpp: the server's dive trace is followed closer so)
   world.PlaceRobot(robot, options.x_m, options.y_m, options.heading_rad, options.torso_z_m);
   AgentLink link(world.Model(), robot, options.latency_cycles);
   for (int k = 0; k < kSkillCyclesAtPlacement; ++k) link.Drive(world, dive.At(k));

@@ -165,6 +165,8 @@ void Goalie::Place(World& world, const Eigen::Vector2d& ball, std::uint64_t seed
   } else {
     position_ = PositionFor(ball, line_x, spec_.distance_from_line_m, &heading_);
   }
+  // beam semantics, not TrainerMoveRobot: placed so, the dive follows the server's trace within
+  // 8 mm for 1.2 s; with init's drop shape, within 29 mm (issue 12, measured; why is open)
   world.PlaceRobot(robot_, position_.x(), position_.y(), heading_, 0.39);
   rng_ = core::Rng(seed);
   link_ = std::make_unique<AgentLink>(world.Model(), robot_);

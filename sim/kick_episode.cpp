@@ -69,7 +69,7 @@ std::shared_ptr<const WindUpCache> BuildWindUpCache(World& world, const KickSetu
     world.PlaceRobot(r, 0, -30.0 - 2.0 * r, 0);
     world.SetRobotEnabled(r, false);
   }
-  world.PlaceRobot(0, 0, 0, 0, torso_z_m);
+  world.TrainerMoveRobot(0, 0, 0, 0, torso_z_m);
   AgentLink link(world.Model(), 0, setup.latency_cycles);
   const SkillPlayer& skill = *setup.skill;
   const std::int64_t freezes = world.SelfCollisionFreezes();
@@ -204,7 +204,8 @@ KickOutcome RunKickEpisode(World& world, const KickSetup& setup, const KickScena
   out.stand = StandForKick(sc.ball, sc.radius_m, sc.offset_m, sc.kick_angle_rad, left_foot);
   out.stand.p_W += Eigen::Vector2d(ex, ey) + sc.placement_error_m;
   out.stand.heading_rad += eh + sc.heading_error_rad;
-  world.PlaceRobot(0, out.stand.p_W.x(), out.stand.p_W.y(), out.stand.heading_rad, sc.torso_z_m);
+  world.TrainerMoveRobot(0, out.stand.p_W.x(), out.stand.p_W.y(), out.stand.heading_rad,
+                         sc.torso_z_m);
   AgentLink striker(world.Model(), 0, setup.latency_cycles);
   // loop cycle c plays skill cycle c + kSkillCyclesAtPlacement; the first ones answer the placement
   for (int k = 0; k < kSkillCyclesAtPlacement; ++k) striker.Drive(world, skill.At(k));

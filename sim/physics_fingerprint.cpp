@@ -46,6 +46,10 @@ std::string PhysicsFingerprint(const KickContext& ctx) {
   f.Add("physics.contacts", p.max_contacts_per_pair);
   f.Add("physics.auto_disable", p.auto_disable);
   f.Add("physics.asleep_contacts", true);  // issue 12: contacts of asleep bodies are made
+  // issue 12: placed as init's drop leaves a robot, and joint angles read with two decimals
+  f.Add("physics.init_drop_steps", kInitDropSteps);
+  f.Add("physics.init_torso_z", kInitTorsoZ);
+  f.Add("physics.percept_decimals", 2);
   f.Add("physics.goal_rule", static_cast<int>(p.goal_rule));
   f.Add("physics.self_collision", p.self_collision.enabled);
   f.Add("physics.self_collision", p.self_collision.tolerance_m);

@@ -378,6 +378,40 @@ void World::PlaceRobot(int r, double x, double y, double heading, double torso_z
   std::fill(ode_->freeze_cycle[r].begin(), ode_->freeze_cycle[r].end(), SelfCollisionRule::kNever);
 }
 
+const std::vector<BodyState>& World::InitDropShape() {
+  if (!init_drop_shape_.empty()) return init_drop_shape_;
+  // a world of one robot on an empty field: where init drops it does not change the shape
+  World drop(model_, field_, ball_, physics_, 1);
+  drop.PlaceBall({0, 6, ball_.radius_m});
+  drop.PlaceRobot(0, 0, 0, 0, kInitTorsoZ);
+  for (int k = 0; k < kInitDropSteps; ++k) {
+    if (drop.Step() != StepStatus::kOk)
+      throw std::runtime_error("init drop: the robot's drop did not step cleanly");
+  }
+  const std::vector<BodyState> states = drop.RobotBodyStates(0);
+  const Eigen::Quaterniond q_TW = states[0].q_WB.conjugate();
+  for (const BodyState& b : states) {
+    BodyState rel;
+    rel.p_W = q_TW * (b.p_W - states[0].p_W);
+    rel.q_WB = q_TW * b.q_WB;
+    init_drop_shape_.push_back(rel);
+  }
+  return init_drop_shape_;
+}
+
+void World::TrainerMoveRobot(int r, double x, double y, double heading, double torso_z) {
+  PlaceRobot(r, x, y, heading, torso_z);
+  const std::vector<BodyState>& shape = InitDropShape();
+  const Eigen::Quaterniond q_WT(Eigen::AngleAxisd(heading, Eigen::Vector3d::UnitZ()));
+  const Eigen::Vector3d p_WT(x, y, torso_z);
+  for (std::size_t b = 0; b < ode_->bodies[r].size(); ++b) {
+    BodyState s;
+    s.p_W = p_WT + q_WT * shape[b].p_W;
+    s.q_WB = q_WT * shape[b].q_WB;
+    WriteBody(ode_->bodies[r][b], s);
+  }
+}
+
 void World::SetJointVelocity(int r, int j, double v) {
   const auto& joint = model_->joints[j];
   const double angle = JointAngle(r, j);

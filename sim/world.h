@@ -68,6 +68,15 @@ class World {
   // beam semantics (spec §8): torso centre at (x, y, torso_z), upright, facing `heading_rad`
   // (counter-clockwise from world +x), every joint at zero, all velocities and motor targets zero
   void PlaceRobot(int robot, double x, double y, double heading_rad, double torso_z = 0.4);
+  // the trainer's (agent (move ..)) of a robot that init has just dropped, as the server's
+  // reference kicks place the striker (issue 12). rcssserver3d's init puts a new robot, legs
+  // straight, with its torso at z 0.4 and lets it fall; the move kInitDropSteps steps later
+  // carries every body rigidly, keeping its pose relative to the torso, sets the torso upright at
+  // (x, y, torso_z) facing `heading_rad`, and zeroes all velocities (soccerbase.cpp
+  // MoveAndRotateAgent). The drop's landing leaves the joints slightly sprung, unlike PlaceRobot's
+  // exact zero pose, and the kick's outcome depends on it. Motor targets are zero, as after
+  // PlaceRobot.
+  void TrainerMoveRobot(int robot, double x, double y, double heading_rad, double torso_z);
   // hinge effector: target velocity in rad/s, clamped to the joint's max speed; persists until the
   // next command; a command for a joint at or beyond a stop is ignored (0.7.2+); a joint frozen by
   // the self-collision rule (sim/self_collision.h) takes it as 0; nonzero wakes it
@@ -117,6 +126,16 @@ class World {
   double time_s_ = 0;
   std::int64_t cycle_ = 0;
   std::unique_ptr<Ode> ode_;
+  // each body's state relative to the torso after init's drop (TrainerMoveRobot), made on first use
+  std::vector<BodyState> init_drop_shape_;
+  const std::vector<BodyState>& InitDropShape();
 };
+
+// steps between init dropping a robot and the trainer's move in the server's reference timeline
+// (connect, init, 3 more zero-velocity cycles, then the trainer's commands): measured on
+// rcssserver3d 0.7.3, where this many reproduces its kicks exactly
+constexpr int kInitDropSteps = 4;
+// the torso height init drops a robot from (gamestateaspect.cpp: AgentRadius 0.4)
+constexpr double kInitTorsoZ = 0.4;
 
 }  // namespace sim

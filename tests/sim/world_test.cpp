@@ -70,6 +70,44 @@ TEST(WorldTest, FreeFallWithoutDragMatchesTheDiscreteClosedForm) {
 TEST(WorldTest, FreeFallMatchesSemiImplicitEulerAtTwentyMilliseconds) { CheckFreeFall(0.02); }
 TEST(WorldTest, FreeFallMatchesSemiImplicitEulerAtTenMilliseconds) { CheckFreeFall(0.01); }
 
+// the trainer's move of a robot init has just dropped: the torso upright where asked, every other
+// body where the drop left it relative to the torso, nothing moving; the drop's landing bends the
+// joints a little, so the shape is not PlaceRobot's zero pose
+TEST(WorldTest, TrainerMoveCarriesTheShapeInitsDropLeaves) {
+  auto dropped = MakeDefaultWorld(1);
+  dropped->PlaceRobot(0, 3, -2, 0.7, kInitTorsoZ);
+  for (int k = 0; k < kInitDropSteps; ++k) ASSERT_EQ(dropped->Step(), StepStatus::kOk);
+  const std::vector<BodyState> drop = dropped->RobotBodyStates(0);
+
+  auto world = MakeDefaultWorld(1);
+  const double heading = -1.1;
+  world->TrainerMoveRobot(0, -0.2, -0.05, heading, 0.39);
+  const std::vector<BodyState> moved = world->RobotBodyStates(0);
+  ASSERT_EQ(moved.size(), drop.size());
+  const Eigen::Quaterniond q_WT(Eigen::AngleAxisd(heading, Eigen::Vector3d::UnitZ()));
+  EXPECT_NEAR((moved[0].p_W - Eigen::Vector3d(-0.2, -0.05, 0.39)).norm(), 0.0, 1e-15);
+  EXPECT_NEAR(moved[0].q_WB.angularDistance(q_WT), 0.0, 1e-12);
+  double largest_bend_m = 0;
+  auto zero = MakeDefaultWorld(1);
+  zero->PlaceRobot(0, -0.2, -0.05, heading, 0.39);
+  const std::vector<BodyState> straight = zero->RobotBodyStates(0);
+  for (std::size_t b = 0; b < moved.size(); ++b) {
+    // relative to the torso, as the drop left it
+    const Eigen::Vector3d rel_moved = q_WT.conjugate() * (moved[b].p_W - moved[0].p_W);
+    const Eigen::Vector3d rel_drop = drop[0].q_WB.conjugate() * (drop[b].p_W - drop[0].p_W);
+    EXPECT_NEAR((rel_moved - rel_drop).norm(), 0.0, 1e-12) << "body " << b;
+    const Eigen::Quaterniond r_moved = q_WT.conjugate() * moved[b].q_WB;
+    const Eigen::Quaterniond r_drop = drop[0].q_WB.conjugate() * drop[b].q_WB;
+    EXPECT_NEAR(r_moved.angularDistance(r_drop), 0.0, 1e-12) << "body " << b;
+    EXPECT_EQ(moved[b].v_W, Eigen::Vector3d::Zero()) << "body " << b;
+    EXPECT_EQ(moved[b].w_W, Eigen::Vector3d::Zero()) << "body " << b;
+    largest_bend_m = std::max(largest_bend_m, (moved[b].p_W - straight[b].p_W).norm());
+  }
+  EXPECT_GT(largest_bend_m, 1e-6);  // measured: the landing moves the feet by some 0.1 mm
+  for (int j = 0; j < static_cast<int>(world->Model().joints.size()); ++j)
+    EXPECT_EQ(world->JointVelocityCommand(0, j), 0.0);
+}
+
 TEST(WorldTest, RobotModelMassJointsAndToeLimits) {
   auto world = MakeDefaultWorld(1);
   const auto& model = world->Model();
