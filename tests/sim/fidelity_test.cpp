@@ -115,4 +115,16 @@ TEST(Fidelity, MissingReferenceIsAnInputErrorBeforeAnySection) {
   EXPECT_TRUE(r.sections.empty());
 }
 
+// issue 12's fix, live: the `ut` kick at the server's 100 placements meets every target
+// (init's drop shape and two-decimal joint angles; before them the mean, sd, weak count and
+// correlation were all off)
+TEST(Fidelity, UtAtTheServersPlacementsMeetsEveryTarget) {
+  const auto server = sim::ReadServerUtKicks(kRef + "/simspark_ut_kicks100.csv");
+  ASSERT_EQ(server.size(), 100u);
+  const auto mine = sim::ReplayServerKicks("ut", 0.202, 0.053, server, 2);
+  for (const auto& r : sim::UtKickRows(server, mine))
+    EXPECT_TRUE(r.met) << r.figure << ": server " << r.server << ", kicklab " << r.kicklab;
+}
+
 }  // namespace
+
