@@ -97,6 +97,14 @@ std::vector<FidelityRow> BestKickRows(const std::vector<ServerKick>& server,
   };
 }
 
+FidelityRow OtherStandRow(const ServerStandKicks& server, const std::vector<ServerKick>& kicklab) {
+  const double s = FiguresOf(server.kicks).range_m.mean, k = FiguresOf(kicklab).range_m.mean;
+  char figure[64];
+  std::snprintf(figure, sizeof figure, "mean kickRange at (%.3f, %.3f) (m)", server.radius_m,
+                server.offset_m);
+  return {figure, s, k, "within 10 %", std::abs(k / s - 1) <= 0.10};
+}
+
 std::vector<FidelityRow> KickTraceRows(const TraceComparison& c, bool targets) {
   std::vector<FidelityRow> rows;
   const auto& ts = c.a.torso;
@@ -168,7 +176,14 @@ void RunFidelity(const std::string& reference_dir, int jobs, FidelityReport& rep
   CompareKickTrace(report, "ut run 73 (strong on the server), trace",
                    R + "/simspark_trace_ut_kick_strong_run73.csv", su.at(73).placement, false);
 
-  // 4. the dive; the server's figures are those of its trace
+  // 4. ut at stands the other measurements do not have
+  report.Section("ut at three other stands, 15 placements each (oracle_ut_other_stands.csv)");
+  for (const ServerStandKicks& stand : ReadServerStandKicks(R + "/oracle_ut_other_stands.csv")) {
+    const auto mine = ReplayServerKicks("ut", stand.radius_m, stand.offset_m, stand.kicks, jobs);
+    report.Row(OtherStandRow(stand, mine));
+  }
+
+  // 5. the dive; the server's figures are those of its trace
   const DiveTrialOptions d = FidelityDiveOptions();
   const DiveRun dive = RunDefaultDive(d);
   report.Section("goalie dive left (goalie-dive.md)");

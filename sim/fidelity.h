@@ -2,7 +2,8 @@
 // Issue 12's figures, kicklab beside the real server (rcssserver3d 0.7.3, the measurements in a
 // reference folder such as tests/data/reference/), as `kicklab fidelity` reports them: the `ut`
 // kick replayed at the server's 100 placements, `best` at its 20, the nominal, weak and strong kick
-// traces and the dive, each figure with its target and whether kicklab meets it.
+// traces, the `ut` kick at three other stands and the dive, each figure with its target and
+// whether kicklab meets it.
 #include <string>
 #include <vector>
 
@@ -41,6 +42,8 @@ std::vector<FidelityRow> UtKickRows(const std::vector<ServerKick>& server,
                                     const std::vector<ServerKick>& kicklab);
 std::vector<FidelityRow> BestKickRows(const std::vector<ServerKick>& server,
                                       const std::vector<ServerKick>& kicklab);
+// the mean range at a stand the other measurements do not have (issue 12: within 10 %)
+FidelityRow OtherStandRow(const ServerStandKicks& server, const std::vector<ServerKick>& kicklab);
 // a kick trace's figures (a = the server, b = kicklab); without targets each row's target is "-"
 // (met is still computed against the nominal placement's tolerances)
 std::vector<FidelityRow> KickTraceRows(const TraceComparison& comparison, bool targets);

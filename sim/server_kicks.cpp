@@ -1,5 +1,6 @@
 #include "sim/server_kicks.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -43,6 +44,25 @@ std::vector<ServerKick> ReadServerBestKicks(const std::string& path) {
     k.max_ball_z_m = t.Number(r, 8);
     k.launch_speed_m_s = t.Number(r, 9);
     out.push_back(k);
+  }
+  return out;
+}
+
+std::vector<ServerStandKicks> ReadServerStandKicks(const std::string& path) {
+  const CsvTable t = CsvTable::Read(path, {"radius_m", "offset_m", "dx_m", "dy_m", "dyaw_deg",
+                                           "kick_range_m", "kick_offset_m"});
+  std::vector<ServerStandKicks> out;
+  for (int r = 0; r < t.Rows(); ++r) {
+    const double radius = t.Number(r, 0), offset = t.Number(r, 1);
+    auto it = std::find_if(out.begin(), out.end(), [&](const ServerStandKicks& s) {
+      return s.radius_m == radius && s.offset_m == offset;
+    });
+    if (it == out.end()) it = out.insert(out.end(), ServerStandKicks{radius, offset, {}});
+    ServerKick k;
+    k.placement = {t.Number(r, 2), t.Number(r, 3), t.Number(r, 4)};
+    k.kick_range_m = t.Number(r, 5);
+    k.kick_offset_m = t.Number(r, 6);
+    it->kicks.push_back(k);
   }
   return out;
 }

@@ -26,6 +26,15 @@ std::vector<ServerKick> ReadServerUtKicks(const std::string& path);
 // the format of simspark_best_R188_O081_runs.csv (run,dx_m,dy_m,dyaw_deg,kick_range_m,...)
 std::vector<ServerKick> ReadServerBestKicks(const std::string& path);
 
+// kicks at one stand, in the order the file gives them
+struct ServerStandKicks {
+  double radius_m = 0, offset_m = 0;
+  std::vector<ServerKick> kicks;  // placement, kick_range_m and kick_offset_m only
+};
+// the format of oracle_ut_other_stands.csv (radius_m,offset_m,dx_m,dy_m,dyaw_deg,kick_range_m,
+// kick_offset_m): one group per stand, in the order the stands first appear
+std::vector<ServerStandKicks> ReadServerStandKicks(const std::string& path);
+
 // one set of kicks (the server's or kicklab's) in the measurements' terms
 struct KickFigures {
   core::Summary range_m, max_ball_z_m, launch_speed_m_s, launch_elevation_deg, contact_s;

@@ -126,5 +126,38 @@ TEST(Fidelity, UtAtTheServersPlacementsMeetsEveryTarget) {
     EXPECT_TRUE(r.met) << r.figure << ": server " << r.server << ", kicklab " << r.kicklab;
 }
 
+TEST(Fidelity, OtherStandRowIsMetWithinTenPercentOfTheServersMeanRange) {
+  sim::ServerStandKicks stand{0.19, 0.07, {}};
+  std::vector<sim::ServerKick> mine;
+  for (int i = 0; i < 4; ++i) {
+    sim::ServerKick k;
+    k.kick_range_m = 4.0 + i;  // mean 5.5
+    stand.kicks.push_back(k);
+    k.kick_range_m *= 1.09;
+    mine.push_back(k);
+  }
+  const sim::FidelityRow row = sim::OtherStandRow(stand, mine);
+  EXPECT_EQ(row.figure, "mean kickRange at (0.190, 0.070) (m)");
+  EXPECT_DOUBLE_EQ(row.server, 5.5);
+  EXPECT_TRUE(row.met);
+  for (auto& k : mine) k.kick_range_m *= 1.02;  // 11.2 % over
+  EXPECT_FALSE(sim::OtherStandRow(stand, mine).met);
+}
+
+// the server's kicks at three stands the other files do not have: grouped by stand in file order,
+// and kicklab's mean range at each within 10 % of the server's (issue 12's target), live
+TEST(Fidelity, UtAtThreeOtherStandsIsWithinTenPercentOfTheServer) {
+  const auto stands = sim::ReadServerStandKicks(kRef + "/oracle_ut_other_stands.csv");
+  ASSERT_EQ(stands.size(), 3u);
+  EXPECT_DOUBLE_EQ(stands[0].radius_m, 0.19);
+  EXPECT_DOUBLE_EQ(stands[2].offset_m, 0.09);
+  for (const auto& stand : stands) {
+    ASSERT_EQ(stand.kicks.size(), 15u);
+    const auto mine = sim::ReplayServerKicks("ut", stand.radius_m, stand.offset_m, stand.kicks, 2);
+    const sim::FidelityRow row = sim::OtherStandRow(stand, mine);
+    EXPECT_TRUE(row.met) << row.figure << ": server " << row.server << ", kicklab " << row.kicklab;
+  }
+}
+
 }  // namespace
 
