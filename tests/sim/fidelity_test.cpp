@@ -160,4 +160,3 @@ TEST(Fidelity, UtAtThreeOtherStandsIsWithinTenPercentOfTheServer) {
 }
 
 }  // namespace
-
