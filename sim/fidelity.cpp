@@ -153,6 +153,18 @@ std::vector<FidelityRow> DiveRows(const DiveTrialResult& dive, const DiveTrialOp
   return rows;
 }
 
+namespace {
+void OtherStands(FidelityReport& report, const std::string& title, const std::string& skill,
+                 const std::string& path, int jobs) {
+  const std::vector<ServerStandKicks> stands = ReadServerStandKicks(path);
+  report.Section(title);
+  for (const ServerStandKicks& stand : stands) {
+    const auto mine = ReplayServerKicks(skill, stand.radius_m, stand.offset_m, stand.kicks, jobs);
+    report.Row(OtherStandRow(stand, mine));
+  }
+}
+}  // namespace
+
 void RunFidelity(const std::string& reference_dir, int jobs, FidelityReport& report) {
   const std::string& R = reference_dir;
   // 1. ut at the paper's stand, the server's 100 placements
@@ -176,12 +188,12 @@ void RunFidelity(const std::string& reference_dir, int jobs, FidelityReport& rep
   CompareKickTrace(report, "ut run 73 (strong on the server), trace",
                    R + "/simspark_trace_ut_kick_strong_run73.csv", su.at(73).placement, false);
 
-  // 4. ut at stands the other measurements do not have
-  report.Section("ut at three other stands, 15 placements each (oracle_ut_other_stands.csv)");
-  for (const ServerStandKicks& stand : ReadServerStandKicks(R + "/oracle_ut_other_stands.csv")) {
-    const auto mine = ReplayServerKicks("ut", stand.radius_m, stand.offset_m, stand.kicks, jobs);
-    report.Row(OtherStandRow(stand, mine));
-  }
+  // 4. ut and best at stands the other measurements do not have
+  OtherStands(report, "ut at three other stands, 15 placements each (oracle_ut_other_stands.csv)",
+              "ut", R + "/oracle_ut_other_stands.csv", jobs);
+  OtherStands(report,
+              "best at two other stands, 15 placements each (oracle_best_other_stands.csv)",
+              R + "/simspark_best_kick.skl", R + "/oracle_best_other_stands.csv", jobs);
 
   // 5. the dive; the server's figures are those of its trace
   const DiveTrialOptions d = FidelityDiveOptions();

@@ -2,8 +2,8 @@
 // Issue 12's figures, kicklab beside the real server (rcssserver3d 0.7.3, the measurements in a
 // reference folder such as tests/data/reference/), as `kicklab fidelity` reports them: the `ut`
 // kick replayed at the server's 100 placements, `best` at its 20, the nominal, weak and strong kick
-// traces, the `ut` kick at three other stands and the dive, each figure with its target and
-// whether kicklab meets it.
+// traces, `ut` and `best` at other stands and the dive, each figure with its target and whether
+// kicklab meets it.
 #include <string>
 #include <vector>
 
