@@ -1,8 +1,11 @@
 #include "learning/kick_actions.h"
 
 #include <cmath>
+#include <numbers>
 #include <stdexcept>
 #include <string>
+
+#include "core/error.h"
 
 namespace learning {
 
@@ -23,6 +26,24 @@ int ActionOfAngle(double angle) {
   if (a <= 0.0) return 0;
   if (a >= kNumActions - 1) return kNumActions - 1;
   return static_cast<int>(a);
+}
+
+std::string AimFrameName(AimFrame frame) { return frame == AimFrame::kGoal ? "goal" : "field"; }
+
+AimFrame ParseAimFrame(const std::string& what, const std::string& name) {
+  if (name == "field") return AimFrame::kField;
+  if (name == "goal") return AimFrame::kGoal;
+  throw core::InputError(what + ": expected 'field' or 'goal', got '" + name + "'");
+}
+
+double KickAngle(AimFrame frame, int action, double ball_x, double ball_y, double goal_x) {
+  const double relative = AngleOfAction(action);
+  if (frame == AimFrame::kField) return relative;
+  const double angle = std::atan2(-ball_y, goal_x - ball_x) + relative;
+  // a bearing of up to pi (a ball behind the goal line) plus up to pi/2: one turn at most
+  if (angle > std::numbers::pi) return angle - 2.0 * std::numbers::pi;
+  if (angle <= -std::numbers::pi) return angle + 2.0 * std::numbers::pi;
+  return angle;
 }
 
 }  // namespace learning

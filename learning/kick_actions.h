@@ -7,6 +7,7 @@
 // pi/360 (0.5 deg); "a * pi/720 for a in [0, 360]" would only reach angle 0. We keep 361 and the
 // full interval; set kNumActions = 721 for the paper's resolution (everything else follows).
 #include <numbers>
+#include <string>
 
 namespace learning {
 
@@ -19,5 +20,20 @@ double AngleOfAction(int action);
 // nearest action (halfway rounds away from angle 0); angles beyond +-pi/2 map to the end actions;
 // NaN throws std::invalid_argument
 int ActionOfAngle(double angle);
+
+// What an action's angle is measured from (beyond the paper, phase2 --aim). kField: the field's +x
+// axis, the paper's, so a block's one action is one direction wherever the ball lies in it.
+// kGoal: the bearing from the ball to the goal centre (goal_x, 0), so one action aims at nearly the
+// same point of the goal line from anywhere in the block, as the hand-coded kick does; a kick
+// action then says where to shoot or pass relative to the goal, not which way the field lies.
+enum class AimFrame { kField, kGoal };
+
+// "field" | "goal"
+std::string AimFrameName(AimFrame frame);
+// InputError naming `what` unless "field" or "goal"
+AimFrame ParseAimFrame(const std::string& what, const std::string& name);
+// the kick direction (rad, CCW from +x, wrapped into (-pi, pi]) of `action` for a ball at
+// (ball_x, ball_y); kField ignores the ball. Throws std::out_of_range like AngleOfAction.
+double KickAngle(AimFrame frame, int action, double ball_x, double ball_y, double goal_x = 15.0);
 
 }  // namespace learning

@@ -91,7 +91,7 @@ QLearner::QLearner(const QLearnerConfig& config, const FieldGrid& grid,
       const auto c = grid_.Centre(b);
       if (c.x() >= goal.goal_x) continue;
       for (int a = 0; a < kNumActions; ++a) {
-        const double angle = AngleOfAction(a);
+        const double angle = KickAngle(config_.aim, a, c.x(), c.y(), goal.goal_x);
         const double y = c.y() + (goal.goal_x - c.x()) * std::tan(angle);
         if (std::abs(angle) < 0.5 * std::numbers::pi && std::abs(y) < goal.post_y)
           q_.SetValue(b, a, config_.start_mouth_q);
@@ -116,7 +116,7 @@ KickRequest QLearner::RequestOf(int i) const {
   r.ball_x = s.ball_x;
   r.ball_y = s.ball_y;
   r.action = s.pending_action;
-  r.angle = AngleOfAction(s.pending_action);
+  r.angle = KickAngle(config_.aim, s.pending_action, s.ball_x, s.ball_y, BaselineConfig{}.goal_x);
   return r;
 }
 

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "learning/field_grid.h"
+#include "learning/kick_actions.h"
 #include "learning/q_table.h"
 #include "learning/reward.h"
 #include "core/rng.h"
@@ -38,6 +39,7 @@ struct QLearnerConfig {
   enum class StartOrder { kRandom, kOutward };
   StartOrder start_order = StartOrder::kRandom;
   std::int64_t sweep_episodes = 0;  // with kOutward, >= 1 (phase 2: its episode count)
+  AimFrame aim = AimFrame::kField;  // what the actions' angles are measured from (kick_actions.h)
   int max_kicks_per_episode = 10;  // >= 1; a chain still running after this many kicks ends unscored
   int batch_size = 16;             // episodes in flight per round, >= 1 (changes the result)
   RewardSpec reward;               // Eq. 4, lambda = 100, phi = 10
@@ -77,7 +79,7 @@ struct KickRequest {
   double ball_x = 0.0;        // m, ball position before the kick
   double ball_y = 0.0;        // m
   int action = 0;             // kick action (kick_actions.h)
-  double angle = 0.0;         // rad, AngleOfAction(action)
+  double angle = 0.0;         // rad, KickAngle(config.aim, action, ball_x, ball_y)
 };
 
 struct KickOutcomeLite {

@@ -129,7 +129,8 @@ void RunPolicy(const PolicyRenderOptions& o) {
     m.visited = p.table.StateVisits(b) > 0;
     m.start = std::find(p.start_blocks.begin(), p.start_blocks.end(), b) != p.start_blocks.end();
     if (m.visited) {
-      m.greedy_angle_rad = learning::AngleOfAction(p.table.GreedyAction(b));
+      const Eigen::Vector2d c = p.grid.Centre(b);  // the arrow's direction from the block centre
+      m.greedy_angle_rad = learning::KickAngle(p.aim, p.table.GreedyAction(b), c.x(), c.y());
       m.max_q = p.table.MaxValue(b);
     }
     blocks.push_back(m);

@@ -58,10 +58,11 @@ void ReplayChain(const Stand& stand, double x, double y, const AimFn& aim, int m
   }
 }
 
-AimFn GreedyAim(const learning::FieldGrid& grid, const learning::QTable& table) {
-  return [&grid, &table](double x, double y) {
+AimFn GreedyAim(const learning::FieldGrid& grid, const learning::QTable& table, learning::AimFrame aim) {
+  return [&grid, &table, aim](double x, double y) {
     const int b = grid.BlockOf(x, y);
-    return learning::AngleOfAction(b < 0 ? learning::kStraightAction : table.GreedyAction(b));
+    return learning::KickAngle(aim, b < 0 ? learning::kStraightAction : table.GreedyAction(b), x, y,
+                               learning::BaselineConfig{}.goal_x);
   };
 }
 

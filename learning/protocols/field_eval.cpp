@@ -87,7 +87,8 @@ std::vector<int> RegionBlocks(const learning::FieldGrid& grid, const std::array<
   return blocks;
 }
 
-FieldReport RunFieldEval(KickMdp& mdp, const learning::QTable& table, const FieldEvalOptions& o) {
+FieldReport RunFieldEval(KickMdp& mdp, const learning::QTable& table, learning::AimFrame aim,
+                         const FieldEvalOptions& o) {
   CheckOptions(o);
   const learning::FieldGrid& grid = mdp.Grid();
   FieldReport report{o, sim::GoalieModeName(mdp.Context().Options().goalie), grid, {}, {}, 0, 0};
@@ -104,7 +105,7 @@ FieldReport RunFieldEval(KickMdp& mdp, const learning::QTable& table, const Fiel
     }
   const std::uint64_t chain_seed = core::GridSeed(o.seed + 2, 0, 0, 1);
   std::vector<Chain> learned = starts, handcoded = starts;
-  RunChains(mdp, learned, GreedyAim(grid, table), o.max_kicks, chain_seed, o.jobs, true);
+  RunChains(mdp, learned, GreedyAim(grid, table, aim), o.max_kicks, chain_seed, o.jobs, true);
   progress.Report("evaluate --field: learned chains done", 1, 2);
   RunChains(mdp, handcoded, HandCodedChainAim(mdp.Context(), o.shot_range_m), o.max_kicks, chain_seed,
             o.jobs);
@@ -117,7 +118,9 @@ FieldReport RunFieldEval(KickMdp& mdp, const learning::QTable& table, const Fiel
     r.x = c.x(), r.y = c.y();
     r.starts = o.starts_per_block;
     r.visited = table.StateVisits(r.block) > 0;
-    r.angle_rad = learning::AngleOfAction(r.visited ? table.GreedyAction(r.block) : learning::kStraightAction);
+    // the direction from the block centre, as the map draws it
+    r.angle_rad = learning::KickAngle(aim, r.visited ? table.GreedyAction(r.block) : learning::kStraightAction,
+                                      r.x, r.y);
     for (int t = 0; t < o.starts_per_block; ++t) {
       const Chain& l = learned[bi * o.starts_per_block + t];
       const Chain& h = handcoded[bi * o.starts_per_block + t];

@@ -68,7 +68,8 @@ struct FieldReport {
 std::vector<int> RegionBlocks(const learning::FieldGrid& grid, const std::array<double, 4>& region);
 
 // the greedy policy `table` on the mdp's grid against the context's goalie
-FieldReport RunFieldEval(KickMdp& mdp, const learning::QTable& table, const FieldEvalOptions& options);
+FieldReport RunFieldEval(KickMdp& mdp, const learning::QTable& table, learning::AimFrame aim,
+                         const FieldEvalOptions& options);
 
 // the report's configuration additions: the policy and the protocol's counts
 nlohmann::json FieldEvalConfig(nlohmann::json context_config, const std::string& policy_path,

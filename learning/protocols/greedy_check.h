@@ -5,6 +5,7 @@
 #include <nlohmann/json.hpp>
 #include <vector>
 
+#include "learning/kick_actions.h"
 #include "learning/q_table.h"
 #include "learning/protocols/kick_mdp.h"
 
@@ -18,7 +19,7 @@ struct GreedyCheck {
 };
 
 std::vector<GreedyCheck> CheckGreedy(KickMdp& mdp, const learning::QTable& table,
-                                     const std::vector<int>& blocks, int kicks, std::uint64_t seed,
+                                     learning::AimFrame aim, const std::vector<int>& blocks, int kicks, std::uint64_t seed,
                                      int jobs);
 // [{"block", "x", "y", "kicks", "success_rate"}], as policy files store it
 nlohmann::json GreedyChecksJson(const std::vector<GreedyCheck>& checks);

@@ -28,6 +28,7 @@ nlohmann::json Phase2Config(const Phase2Options& o, const KickMdp& mdp) {
   // written only when not the paper's uniform starts, so older tables keep their meaning
   if (cfg.start_order == learning::QLearnerConfig::StartOrder::kOutward)
     config["start_order"] = "outward";
+  if (cfg.aim != learning::AimFrame::kField) config["aim"] = learning::AimFrameName(cfg.aim);
   config["initial_q"] = cfg.initial_q;
   config["start_mouth_q"] = cfg.start_mouth_q;
   config["batch_size"] = cfg.batch_size;
@@ -78,7 +79,7 @@ Phase2Result RunPhase2(KickMdp& mdp, const Phase2Options& options) {
   const std::size_t checks = std::min<std::size_t>(blocks.size(), 64);
   for (std::size_t i = 0; i < checks; ++i) check_blocks.push_back(blocks[i * blocks.size() / checks]);
   std::vector<GreedyCheck> evaluated =
-      CheckGreedy(mdp, learner.Table(), check_blocks, o.eval_kicks, o.seed, o.jobs);
+      CheckGreedy(mdp, learner.Table(), o.learner.aim, check_blocks, o.eval_kicks, o.seed, o.jobs);
   return Phase2Result{std::move(learner), blocks, std::move(evaluated), config};
 }
 

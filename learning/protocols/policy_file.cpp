@@ -18,7 +18,8 @@ void WritePolicy(const std::string& path, const learning::QLearner& learner,
     const int a = q.GreedyAction(b);
     const auto c = grid.Centre(b);
     greedy.push_back({{"block", b}, {"x", c.x()}, {"y", c.y()}, {"action", a},
-                      {"angle_rad", learning::AngleOfAction(a)}, {"q", q.Value(b, a)},
+                      {"angle_rad", learning::KickAngle(learner.Config().aim, a, c.x(), c.y())},
+                      {"q", q.Value(b, a)},
                       {"visits", q.StateVisits(b)}});
   }
   const nlohmann::json payload = {
@@ -32,6 +33,14 @@ void WritePolicy(const std::string& path, const learning::QLearner& learner,
       {"greedy", greedy},
       {"evaluated", evaluated}};
   learning::WriteQTableFile(path, header, payload, q);
+}
+
+learning::AimFrame AimOfConfig(const std::string& path, const nlohmann::json& config) {
+  learning::StrictObject c(config, path, "created_by.config");
+  if (!c.Has("aim")) return learning::AimFrame::kField;
+  const std::string name = c.String("aim");
+  if (name != "goal") c.Fail("aim", "expected \"goal\" or no field (the field frame), got \"" + name + "\"");
+  return learning::AimFrame::kGoal;
 }
 
 learning::FieldGrid GridOfConfig(const std::string& path, const nlohmann::json& config) {
@@ -77,6 +86,7 @@ Policy ReadPolicy(const std::string& path) {
   payload.RejectUnknownFields();
   learning::StrictObject config(p.header.config, path, "created_by.config");
   p.goalie = config.String("goalie");
+  p.aim = AimOfConfig(path, p.header.config);
   return p;
 }
 
@@ -177,6 +187,8 @@ learning::QLearnerState ReadLearnerState(const std::string& path, const nlohmann
     s.config.start_order = learning::QLearnerConfig::StartOrder::kOutward;
     s.config.sweep_episodes = cfg.Integer("episodes", 1, std::int64_t{1} << 40);
   }
+  if (cfg.Has("aim"))  // absent: the paper's field frame (phase2.cpp)
+    s.config.aim = AimOfConfig(path, config);
   s.config.initial_q = cfg.Number("initial_q");
   s.config.start_mouth_q = cfg.Number("start_mouth_q");
   s.config.batch_size = IntField(cfg, "batch_size", 1, 4096);

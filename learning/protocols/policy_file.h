@@ -17,6 +17,7 @@ struct Policy {
   std::string goalie;  // the goalie it was learned against
   std::vector<int> start_blocks;
   learning::QTable table;
+  learning::AimFrame aim = learning::AimFrame::kField;  // created_by.config.aim (absent: field)
   nlohmann::json payload;
 };
 
@@ -24,6 +25,10 @@ struct Policy {
 // a phase-2 table's grid, created_by.config.grid = [COLS, ROWS]; InputError naming `path` and the
 // field unless two integers within learning::kMaxGridColumns x kMaxGridRows
 learning::FieldGrid GridOfConfig(const std::string& path, const nlohmann::json& config);
+
+// a phase-2 table's aim frame: created_by.config.aim = "goal", or the field frame when absent;
+// InputError naming `path` and the field for any other value
+learning::AimFrame AimOfConfig(const std::string& path, const nlohmann::json& config);
 
 void WritePolicy(const std::string& path, const learning::QLearner& learner,
                  const std::vector<int>& start_blocks, const Stand& stand,

@@ -69,7 +69,7 @@ void RegressPolicy(const RegressOptions& o, RegressedTable& r) {
   // an empty list would pass having checked nothing
   if (blocks.empty()) p.Fail("evaluated", "expected at least one evaluated block, got none");
   KickMdp mdp(ctx, policy.stand, grid);
-  const std::vector<GreedyCheck> now = CheckGreedy(mdp, policy.table, blocks,
+  const std::vector<GreedyCheck> now = CheckGreedy(mdp, policy.table, policy.aim, blocks,
                                                    o.kicks > 0 ? o.kicks : kicks, policy.header.seed,
                                                    o.jobs);
   for (std::size_t i = 0; i < blocks.size(); ++i) {

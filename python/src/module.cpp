@@ -454,7 +454,7 @@ py::dict Evaluate(const std::string& policy_path, const std::string& goalie,
   o.angle_bound_kicks = angle_bound_kicks;
   o.seed = seed;
   o.jobs = jobs;
-  const protocols::Table3Report report = protocols::RunTable3(mdp, policy.table, o);
+  const protocols::Table3Report report = protocols::RunTable3(mdp, policy.table, policy.aim, o);
   const nlohmann::json payload = protocols::Table3Payload(report);
   const std::string md = protocols::Table3Markdown(report, kPythonCommand);
   if (!out.empty()) {

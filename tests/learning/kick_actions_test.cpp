@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include "core/error.h"
+
 namespace learning {
 namespace {
 
@@ -36,6 +38,36 @@ TEST(KickActionsTest, ActionOfAngleRoundTripAndNearest) {
   EXPECT_EQ(ActionOfAngle(2.0), kNumActions - 1);
   EXPECT_EQ(ActionOfAngle(-2.0), 0);
   EXPECT_THROW(ActionOfAngle(std::nan("")), std::invalid_argument);
+}
+
+TEST(KickActionsTest, GoalFrameMeasuresFromTheBearingOfTheGoalCentre) {
+  for (int a : {0, 17, kStraightAction, kNumActions - 1})
+    EXPECT_EQ(KickAngle(AimFrame::kField, a, 3.0, -4.0), AngleOfAction(a));
+  // the straight action aims at the goal centre from anywhere, so two balls of one 0.5 x 0.67 m
+  // block kick in different directions
+  EXPECT_DOUBLE_EQ(KickAngle(AimFrame::kGoal, kStraightAction, 12.0, 2.0), std::atan2(-2.0, 3.0));
+  EXPECT_DOUBLE_EQ(KickAngle(AimFrame::kGoal, kStraightAction, 12.4, 2.6), std::atan2(-2.6, 2.6));
+  EXPECT_DOUBLE_EQ(KickAngle(AimFrame::kGoal, kStraightAction + 10, 12.0, 0.0), 10 * kActionStep);
+  // one action aims at nearly one point of the goal line across a block (the limit it removes)
+  const auto at_line = [](double x, double y, int a) {
+    return y + (15.0 - x) * std::tan(KickAngle(AimFrame::kGoal, a, x, y));
+  };
+  const int a = kStraightAction + 25;
+  EXPECT_NEAR(at_line(12.0, 0.0, a), at_line(12.0, 0.6, a), 0.05);
+  EXPECT_GT(std::abs(at_line(12.0, 0.0, a) - at_line(12.0, 0.6, a)),
+            0.0);  // nearly, not exactly: the line turns with the bearing
+  // wrapped into (-pi, pi]: a ball level with the goal line on the left, kicked far to the left
+  EXPECT_DOUBLE_EQ(KickAngle(AimFrame::kGoal, kNumActions - 1, 15.0, -1.0), kPi);
+  EXPECT_NEAR(KickAngle(AimFrame::kGoal, kNumActions - 1, 15.5, -1.0), -kPi + std::atan(0.5), 1e-12);
+  EXPECT_THROW(KickAngle(AimFrame::kGoal, kNumActions, 0.0, 0.0), std::out_of_range);
+  EXPECT_EQ(ParseAimFrame("--aim", "goal"), AimFrame::kGoal);
+  EXPECT_EQ(AimFrameName(ParseAimFrame("--aim", "field")), "field");
+  try {
+    ParseAimFrame("--aim", "Goal");
+    FAIL();
+  } catch (const core::InputError& e) {
+    EXPECT_STREQ(e.what(), "--aim: expected 'field' or 'goal', got 'Goal'");
+  }
 }
 
 }  // namespace

@@ -153,6 +153,33 @@ TEST(QLearnerTest, StartMouthQIsOptimisticOnlyInsideTheMouthOfStartBlocks) {
   EXPECT_THROW(ValidateQLearnerConfig(bad), core::InputError);
 }
 
+TEST(QLearnerTest, GoalFrameAimsEachKickFromItsBallAndMarksTheMouthInThatFrame) {
+  QLearnerConfig c;
+  c.aim = AimFrame::kGoal;
+  c.start_mouth_q = 110.5;
+  c.epsilon = 0.0;
+  c.batch_size = 4;
+  const FieldGrid grid;
+  const int block = grid.BlockOf(12.1, 3.1);  // centre (12.25, 3.333): straight misses the mouth
+  QLearner learner(c, grid, {block}, 5);
+  const QTable& q = learner.Table();
+  // straight at the goal centre is inside the mouth in this frame (outside in the field frame)
+  EXPECT_EQ(q.Value(block, kStraightAction), 110.5);
+  const auto centre = grid.Centre(block);
+  int optimistic = 0;
+  for (int a = 0; a < kNumActions; ++a) {
+    const double angle = KickAngle(AimFrame::kGoal, a, centre.x(), centre.y());
+    const double at_line = centre.y() + (15.0 - centre.x()) * std::tan(angle);
+    EXPECT_EQ(q.Value(block, a), std::abs(at_line) < 1.05 ? 110.5 : 0.0) << "action " << a;
+    optimistic += q.Value(block, a) > 0.0 ? 1 : 0;
+  }
+  EXPECT_GT(optimistic, 20);
+  for (const KickRequest& r : learner.ProposeKicks())
+    EXPECT_EQ(r.angle, KickAngle(AimFrame::kGoal, r.action, r.ball_x, r.ball_y)) << "slot " << r.slot;
+  // the frame survives a checkpoint
+  EXPECT_EQ(QLearner::FromState(learner.State()).Config().aim, AimFrame::kGoal);
+}
+
 TEST(QLearnerTest, OneRoundNeverProposesTheSameGreedyActionTwiceInAState) {
   QLearnerConfig c;
   c.epsilon = 0.0;

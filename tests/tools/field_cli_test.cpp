@@ -98,6 +98,26 @@ TEST_F(FieldCli, OutwardHalfTrainingIsDeterministicForAnyJobs) {
   EXPECT_EQ(a.at("created_by").at("config").at("start_order"), "outward");
 }
 
+TEST_F(FieldCli, AGoalFramePolicyIsReadInItsFrameByEvaluateAndRender) {
+  TrainSmall("g.json", "--aim goal");
+  const auto policy = Json("g.json");
+  EXPECT_EQ(policy.at("created_by").at("config").at("aim"), "goal");
+  ASSERT_EQ(Kicklab("evaluate --policy " + P("g.json") + kField + " --out " + P("f.json")).status, 0);
+  // the map's angle of a block is the policy's greedy direction from the block centre
+  const auto report = Json("f.json");
+  int matched = 0;
+  for (const auto& g : policy.at("payload").at("greedy"))
+    for (const auto& b : report.at("payload").at("blocks"))
+      if (b.at("x") == g.at("x") && b.at("y") == g.at("y")) {
+        EXPECT_EQ(b.at("learned_angle_rad"), g.at("angle_rad"));
+        ++matched;
+      }
+  EXPECT_GT(matched, 0);
+  const CliResult r = Kicklab("render policy --policy " + P("g.json") + " --width 320 --height 240 --out " + P("g.png"));
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_GT(fs::file_size(P("g.png")), 1000u);
+}
+
 TEST_F(FieldCli, ResumeRefusesAnotherGrid) {
   TrainSmall("p.json", "--checkpoint-every 4");
   const CliResult r = Kicklab("phase2 --stand " + kStand + " --grid 30x10 --blocks '12,0;9,3' "
@@ -118,6 +138,7 @@ TEST_F(FieldCli, BadInputExitsTwoNamingTheFlagAndWritesNothing) {
       {"phase2 --stand " + kStand + " --grid 241x30 --out " + P("x.json"), "[1, 240] x [1, 160]"},
       {"phase2 --stand " + kStand + " --start-order inward --out " + P("x.json"), "--start-order: expected random or outward"},
       {"phase2 --stand " + kStand + " --blocks halves --out " + P("x.json"), "blocks: "},
+      {"phase2 --stand " + kStand + " --aim ball --out " + P("x.json"), "--aim: expected 'field' or 'goal', got 'ball'"},
       {"evaluate" + policy + " --out " + P("x.json"), "expected one of --table3 and --field"},
       {"evaluate" + policy + " --table3 --field --out " + P("x.json"), "expected one of --table3 and --field"},
       {"evaluate" + policy + " --field --points 12,0 --out " + P("x.json"), "--points: an option of --table3"},

@@ -77,6 +77,49 @@ TEST(Phase2Test, ResumesOnlyTheRunThatWroteTheCheckpoint) {
   EXPECT_THROW(RunPhase2(mdp, o), core::InputError);
 }
 
+TEST(Phase2Test, TheGoalFrameIsRecordedReadBackAndPartOfTheRun) {
+  KickMdp mdp(testing::CachedContext(), Stand{});
+  Phase2Options o;
+  o.blocks = "12,2";
+  o.episodes = 4;
+  o.learner.batch_size = 2;
+  o.learner.max_kicks_per_episode = 2;
+  o.learner.aim = learning::AimFrame::kGoal;
+  o.eval_kicks = 1;
+  o.jobs = 1;
+  const std::string dir = testing::TempDir("phase2_aim");
+  o.checkpoint = dir + "/p.json.checkpoint.json";
+  o.checkpoint_every = 2;
+  const Phase2Result r = RunPhase2(mdp, o);
+  EXPECT_EQ(r.config.at("aim"), "goal");
+  WritePhase2Policy(dir + "/p.json", r, mdp, o.seed, "test");
+  const Policy back = ReadPolicy(dir + "/p.json");
+  EXPECT_EQ(back.aim, learning::AimFrame::kGoal);
+  for (const auto& g : back.payload.at("greedy"))  // the direction from the block centre
+    EXPECT_EQ(g.at("angle_rad").get<double>(),
+              learning::KickAngle(learning::AimFrame::kGoal, g.at("action"), g.at("x"), g.at("y")));
+  // the paper's frame writes no field, so older tables keep their meaning
+  EXPECT_FALSE(Phase2Config(Phase2Options{}, mdp).contains("aim"));
+  o.learner.aim = learning::AimFrame::kField;
+  o.resume = true;
+  try {
+    RunPhase2(mdp, o);
+    FAIL();
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("aim: checkpoint \"goal\", this run (none)"), std::string::npos)
+        << e.what();
+  }
+  nlohmann::json config = r.config;
+  config["aim"] = "sideways";
+  try {
+    AimOfConfig("p.json", config);
+    FAIL();
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("p.json: field created_by.config.aim: expected \"goal\""),
+              std::string::npos) << e.what();
+  }
+}
+
 TEST(Phase2Test, BadSettingsFailBeforeAnyKick) {
   KickMdp mdp(testing::CachedContext(), Stand{});
   Phase2Options o;
