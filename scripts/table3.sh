@@ -7,7 +7,8 @@
 # default `kicklab phase1` is run into OUT/kick_stand.json), GOALIES (default "diving standing"),
 # KICKLAB (the binary, default build/tools/kicklab), ANGLE_BOUND (K > 0: evaluate also reports the
 # best single fixed angle's one-kick rate over K kicks per candidate angle, `evaluate --angle-bound`;
-# default 0, off: K = 40 adds about 3 minutes per goalie).
+# default 0, off: K = 40 adds about 3 minutes per goalie), AIM (field | goal: phase2 --aim, default
+# field, the paper's).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 K=${KICKLAB:-build/tools/kicklab}
@@ -21,7 +22,7 @@ for g in ${GOALIES:-diving standing}; do
   t0=$(date +%s)
   # the sample-average rate and optimism over the goal mouth: see README, "The MDP, as built"
   "$K" phase2 --stand "$STAND" --blocks table3 --episodes "$EPISODES" --goalie "$g" \
-    --alpha visits --start-mouth-q 110.5 --quiet --out "$OUT/policy_$g.json"
+    --aim "${AIM:-field}" --alpha visits --start-mouth-q 110.5 --quiet --out "$OUT/policy_$g.json"
   t1=$(date +%s)
   "$K" evaluate --policy "$OUT/policy_$g.json" --table3 --angle-bound "${ANGLE_BOUND:-0}" --quiet \
     --out "$OUT/report_$g.json" > /dev/null
