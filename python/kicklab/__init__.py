@@ -36,6 +36,7 @@ __version__: str = _core.program_version()
 NUM_ACTIONS: int = _core.NUM_ACTIONS  # the phase-2 kick angles: -pi/2 + a * pi/360, a in [0, 361)
 SKILLS = ("ut", "fast")  # built in; a path to a .skl file also works
 GOALIES = ("none", "standing", "diving")
+AIMS = ("field", "goal")
 
 
 def data_dir() -> Path:
@@ -278,24 +279,27 @@ class TrainResult:
     config: dict[str, Any]
 
     def greedy_angle(self, x: float, y: float) -> float:
-        """The learned greedy kick angle (rad) for a ball at (x, y), ties broken as the C++
-        learner breaks them (the action nearest angle 0)."""
+        """The learned greedy kick angle (rad, from +x) for a ball at (x, y), ties broken as the
+        C++ learner breaks them (the action nearest angle 0), measured in the run's ``aim``
+        frame (``config["aim"]``, absent for the paper's field frame)."""
         b = _core.block_of(_number("x", x), _number("y", y))
         if b < 0:
             raise ValueError(f"x, y: ({x}, {y}) is off the field")
-        return angle_of_action(_core.greedy_action(self.q_values[b]))
+        return _core.kick_angle(self.config.get("aim", "field"),
+                                _core.greedy_action(self.q_values[b]), x, y)
 
 
 def train(stand: Optional[str | os.PathLike[str]] = None, skill: str = "ut",
           radius: float = 0.202, offset: float = 0.053, goalie: str = "diving",
           blocks: str = "table3", episodes: int = 2000, epsilon: float = 0.1,
           gamma: float = 0.9, alpha: float | str = 1.0, initial_q: float = 0.0,
-          start_mouth_q: float = 0.0, max_kicks: int = 10, batch_size: int = 16, seed: int = 1,
+          start_mouth_q: float = 0.0, aim: str = "field", max_kicks: int = 10, batch_size: int = 16, seed: int = 1,
           jobs: int = 0, cached_wind_up: bool = True, eval_kicks: int = 20,
           out: Optional[str | os.PathLike[str]] = None) -> TrainResult:
     """Phase 2 as ``kicklab phase2``: Q-learning from the start ``blocks`` (table3, half, all or
     "X,Y;X,Y") against ``goalie``, from the stand of a phase-1 table (``stand``) or the given
-    skill, radius and offset. ``alpha="visits"`` is the running mean 1/n(s,a). ``out``: also
+    skill, radius and offset. ``alpha="visits"`` is the running mean 1/n(s,a). ``aim="goal"``
+    measures the kick angles from the ball's bearing to the goal centre (``--aim goal``). ``out``: also
     write the policy table (with its Q-table sidecar), which ``evaluate`` reads."""
     if stand is not None:
         t = read_table(stand, "phase1")
@@ -310,7 +314,7 @@ def train(stand: Optional[str | os.PathLike[str]] = None, skill: str = "ut",
                      _choice("goalie", goalie, GOALIES), blocks,
                      _integer("episodes", episodes, 1, 2**40), _number("epsilon", epsilon),
                      _number("gamma", gamma), a, by_visits, _number("initial_q", initial_q),
-                     _number("start_mouth_q", start_mouth_q),
+                     _number("start_mouth_q", start_mouth_q), _choice("aim", aim, AIMS),
                      _integer("max_kicks", max_kicks, 1, 100),
                      _integer("batch_size", batch_size, 1, 4096),
                      _integer("seed", seed, 0, _SEED_MAX), _integer("jobs", jobs, 0, 1024),

@@ -392,8 +392,8 @@ py::dict Phase1(const std::string& skill, int iterations, int kicks, int final_k
 py::dict Phase2(const std::string& skill, double radius, double offset, const std::string& goalie,
                 const std::string& blocks, std::int64_t episodes, double epsilon, double gamma,
                 double alpha, bool alpha_by_visits, double initial_q, double start_mouth_q,
-                int max_kicks, int batch_size, std::uint64_t seed, int jobs, bool cached_wind_up,
-                int eval_kicks, const std::string& out) {
+                const std::string& aim, int max_kicks, int batch_size, std::uint64_t seed, int jobs,
+                bool cached_wind_up, int eval_kicks, const std::string& out) {
   CheckJobs(jobs);
   if (episodes < 1) throw core::InputError("episodes: expected >= 1, got " + std::to_string(episodes));
   protocols::Phase2Options o;
@@ -405,6 +405,7 @@ py::dict Phase2(const std::string& skill, double radius, double offset, const st
   o.learner.alpha_by_visits = alpha_by_visits;
   o.learner.initial_q = initial_q;
   o.learner.start_mouth_q = start_mouth_q;
+  o.learner.aim = learning::ParseAimFrame("aim", aim);
   o.learner.max_kicks_per_episode = max_kicks;
   o.learner.batch_size = batch_size;
   o.seed = seed;
@@ -586,6 +587,14 @@ PYBIND11_MODULE(_core, m) {
                                      std::to_string(a));
     return learning::AngleOfAction(a);
   });
+  // the kick direction of action `a` for a ball at (x, y) with the actions measured in `aim`
+  m.def("kick_angle", [](const std::string& aim, int a, double x, double y) {
+    const learning::AimFrame frame = learning::ParseAimFrame("aim", aim);
+    if (a < 0 || a >= learning::kNumActions)
+      throw core::InputError("action: expected 0 .. " + std::to_string(learning::kNumActions - 1) +
+                             ", got " + std::to_string(a));
+    return learning::KickAngle(frame, a, x, y);
+  }, py::arg("aim"), py::arg("action"), py::arg("x"), py::arg("y"));
   m.def("kick", &Kick, py::arg("skill"), py::arg("radius"), py::arg("offset"), py::arg("angle"),
         py::arg("ball_x"), py::arg("ball_y"), py::arg("goalie"), py::arg("trials"), py::arg("seed"),
         py::arg("jobs"), py::arg("noise"), py::arg("cached_wind_up"), py::arg("trajectories"));
@@ -614,7 +623,7 @@ PYBIND11_MODULE(_core, m) {
   m.def("phase2", &Phase2, py::arg("skill"), py::arg("radius"), py::arg("offset"),
         py::arg("goalie"), py::arg("blocks"), py::arg("episodes"), py::arg("epsilon"),
         py::arg("gamma"), py::arg("alpha"), py::arg("alpha_by_visits"), py::arg("initial_q"),
-        py::arg("start_mouth_q"), py::arg("max_kicks"), py::arg("batch_size"), py::arg("seed"),
+        py::arg("start_mouth_q"), py::arg("aim"), py::arg("max_kicks"), py::arg("batch_size"), py::arg("seed"),
         py::arg("jobs"), py::arg("cached_wind_up"), py::arg("eval_kicks"), py::arg("out"));
   m.def("evaluate", &Evaluate, py::arg("policy"), py::arg("goalie"), py::arg("points"),
         py::arg("set_kicks"), py::arg("test_kicks"), py::arg("max_kicks"),

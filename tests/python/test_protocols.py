@@ -46,6 +46,20 @@ def test_train_as_the_cli(tmp_path, cli, golden):
     np.testing.assert_array_equal(kicklab.read_table(tmp_path / "py.json").q_values, ref.q_values)
 
 
+def test_train_in_the_goal_frame_as_the_cli(tmp_path, cli, golden):
+    stand = golden / "kick_stand.json"
+    r = kicklab.train(stand=stand, blocks="12,2", episodes=8, seed=3, jobs=2, aim="goal",
+                      out=tmp_path / "py.json")
+    assert r.config["aim"] == "goal"
+    # an unvisited block's straight action aims at the goal centre from the ball
+    assert r.greedy_angle(-10.0, 5.0) == pytest.approx(np.arctan2(-5.0, 25.0), abs=1e-15)
+    run(cli, "phase2", "--stand", stand, "--blocks", "12,2", "--episodes", 8, "--seed", 3,
+        "--aim", "goal", "--jobs", 1, "--quiet", "--out", tmp_path / "cli.json")
+    ref = kicklab.read_table(tmp_path / "cli.json")
+    np.testing.assert_array_equal(r.q_values, ref.q_values)
+    assert ref.config["aim"] == "goal"
+
+
 def test_evaluate_table3_point(golden, tmp_path):
     r = kicklab.evaluate(golden / "policy.json", points="12,0", set_kicks=1, test_kicks=4,
                          max_kicks=3, seed=1, jobs=0, out=tmp_path / "report.json")
@@ -64,6 +78,7 @@ def test_evaluate_table3_point(golden, tmp_path):
     (lambda: kicklab.train(alpha=2.0), "alpha"),
     (lambda: kicklab.train(blocks="99,0", episodes=1), "blocks"),
     (lambda: kicklab.train(goalie="x"), "goalie"),
+    (lambda: kicklab.train(aim="ball"), "aim"),
     (lambda: kicklab.train(epsilon=float("inf")), "epsilon"),
     (lambda: kicklab.evaluate("missing_policy.json"), "missing_policy.json"),
 ])
