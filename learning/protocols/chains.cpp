@@ -58,7 +58,8 @@ void ReplayChain(const Stand& stand, double x, double y, const AimFn& aim, int m
   }
 }
 
-AimFn GreedyAim(const learning::FieldGrid& grid, const learning::QTable& table, learning::AimFrame aim) {
+AimFn GreedyAim(const learning::FieldGrid& grid, const learning::QTable& table,
+                learning::AimFrame aim) {
   return [&grid, &table, aim](double x, double y) {
     const int b = grid.BlockOf(x, y);
     return learning::KickAngle(aim, b < 0 ? learning::kStraightAction : table.GreedyAction(b), x, y,

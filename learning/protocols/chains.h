@@ -49,7 +49,8 @@ void ReplayChain(const Stand& stand, double x, double y, const AimFn& aim, int m
 
 // the greedy action of `table` in the block of (x, y) on `grid`, its angle measured in `aim`;
 // off the grid the straight action
-AimFn GreedyAim(const learning::FieldGrid& grid, const learning::QTable& table, learning::AimFrame aim);
+AimFn GreedyAim(const learning::FieldGrid& grid, const learning::QTable& table,
+                learning::AimFrame aim);
 // the seed paper's hand-coded kick: the middle of the larger gap beside the goalie, whose y the
 // striker takes to be its positioning point for the ball (0 unless the goalie dives)
 AimFn GapKickAim(sim::KickContext& context);

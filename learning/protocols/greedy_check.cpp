@@ -6,15 +6,16 @@
 namespace protocols {
 
 std::vector<GreedyCheck> CheckGreedy(KickMdp& mdp, const learning::QTable& table,
-                                     learning::AimFrame aim, const std::vector<int>& blocks, int kicks, std::uint64_t seed,
-                                     int jobs) {
+                                     learning::AimFrame aim, const std::vector<int>& blocks,
+                                     int kicks, std::uint64_t seed, int jobs) {
   std::vector<MdpKick> batch;
   for (std::size_t i = 0; i < blocks.size(); ++i) {
     const int action = table.GreedyAction(blocks[i]);
     for (int k = 0; k < kicks; ++k) {
       core::Rng rng = core::GreedyCheckRng(seed, i, k);
       const auto ball = mdp.StartIn(blocks[i], rng);
-      batch.push_back({ball.x(), ball.y(), learning::KickAngle(aim, action, ball.x(), ball.y()), rng.NextU64()});
+      const double angle = learning::KickAngle(aim, action, ball.x(), ball.y());
+      batch.push_back({ball.x(), ball.y(), angle, rng.NextU64()});
     }
   }
   const auto transitions = mdp.Transitions(batch, jobs);

@@ -39,7 +39,8 @@ learning::AimFrame AimOfConfig(const std::string& path, const nlohmann::json& co
   learning::StrictObject c(config, path, "created_by.config");
   if (!c.Has("aim")) return learning::AimFrame::kField;
   const std::string name = c.String("aim");
-  if (name != "goal") c.Fail("aim", "expected \"goal\" or no field (the field frame), got \"" + name + "\"");
+  if (name != "goal")
+    c.Fail("aim", "expected \"goal\" or no field (the field frame), got \"" + name + "\"");
   return learning::AimFrame::kGoal;
 }
 

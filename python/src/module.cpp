@@ -623,8 +623,9 @@ PYBIND11_MODULE(_core, m) {
   m.def("phase2", &Phase2, py::arg("skill"), py::arg("radius"), py::arg("offset"),
         py::arg("goalie"), py::arg("blocks"), py::arg("episodes"), py::arg("epsilon"),
         py::arg("gamma"), py::arg("alpha"), py::arg("alpha_by_visits"), py::arg("initial_q"),
-        py::arg("start_mouth_q"), py::arg("aim"), py::arg("max_kicks"), py::arg("batch_size"), py::arg("seed"),
-        py::arg("jobs"), py::arg("cached_wind_up"), py::arg("eval_kicks"), py::arg("out"));
+        py::arg("start_mouth_q"), py::arg("aim"), py::arg("max_kicks"), py::arg("batch_size"),
+        py::arg("seed"), py::arg("jobs"), py::arg("cached_wind_up"), py::arg("eval_kicks"),
+        py::arg("out"));
   m.def("evaluate", &Evaluate, py::arg("policy"), py::arg("goalie"), py::arg("points"),
         py::arg("set_kicks"), py::arg("test_kicks"), py::arg("max_kicks"),
         py::arg("angle_bound_kicks"), py::arg("seed"), py::arg("jobs"), py::arg("cached_wind_up"),
