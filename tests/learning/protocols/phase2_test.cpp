@@ -47,15 +47,21 @@ TEST(Phase2Test, ReproducesTheGoldenPolicy) {
   EXPECT_EQ(back.start_blocks, r.start_blocks);
 }
 
-TEST(Phase2Test, ResumesOnlyTheRunThatWroteTheCheckpoint) {
-  KickMdp mdp(testing::CachedContext(), Stand{});
+// 4 episodes of at most 2 kicks from one block, one worker
+Phase2Options SmallRun(const std::string& blocks) {
   Phase2Options o;
-  o.blocks = "12,0";
+  o.blocks = blocks;
   o.episodes = 4;
   o.learner.batch_size = 2;
   o.learner.max_kicks_per_episode = 2;
   o.eval_kicks = 1;
   o.jobs = 1;
+  return o;
+}
+
+TEST(Phase2Test, ResumesOnlyTheRunThatWroteTheCheckpoint) {
+  KickMdp mdp(testing::CachedContext(), Stand{});
+  Phase2Options o = SmallRun("12,0");
   o.checkpoint = testing::TempDir("phase2_resume") + "/p.json.checkpoint.json";
   o.checkpoint_every = 2;
   const Phase2Result straight = RunPhase2(mdp, o);
@@ -79,14 +85,8 @@ TEST(Phase2Test, ResumesOnlyTheRunThatWroteTheCheckpoint) {
 
 TEST(Phase2Test, TheGoalFrameIsRecordedReadBackAndPartOfTheRun) {
   KickMdp mdp(testing::CachedContext(), Stand{});
-  Phase2Options o;
-  o.blocks = "12,2";
-  o.episodes = 4;
-  o.learner.batch_size = 2;
-  o.learner.max_kicks_per_episode = 2;
+  Phase2Options o = SmallRun("12,2");
   o.learner.aim = learning::AimFrame::kGoal;
-  o.eval_kicks = 1;
-  o.jobs = 1;
   const std::string dir = testing::TempDir("phase2_aim");
   o.checkpoint = dir + "/p.json.checkpoint.json";
   o.checkpoint_every = 2;
