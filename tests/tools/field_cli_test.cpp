@@ -86,16 +86,20 @@ TEST_F(FieldCli, PolicyRecordsItsGridAndEvaluateFieldReadsIt) {
 }
 
 TEST_F(FieldCli, OutwardHalfTrainingIsDeterministicForAnyJobs) {
-  const std::string args = "phase2 --stand " + kStand + " --grid 6x4 --blocks half --start-order outward "
-                           "--episodes 8 --batch 4 --eval-kicks 1 --goalie none --seed 9 --quiet --out ";
-  ASSERT_EQ(Kicklab(args + P("a.json") + " --jobs 1").status, 0);
-  ASSERT_EQ(Kicklab(args + P("b.json") + " --jobs 2").status, 0);
-  const auto a = Json("a.json"), b = Json("b.json");
-  EXPECT_EQ(a.at("payload").at("greedy"), b.at("payload").at("greedy"));
-  EXPECT_EQ(a.at("payload").at("q_table").at("checksum"), b.at("payload").at("q_table").at("checksum"));
-  // the attacking half of a 6 x 4 grid: 3 columns x 4 rows
-  EXPECT_EQ(a.at("payload").at("start_blocks").size(), 12u);
-  EXPECT_EQ(a.at("created_by").at("config").at("start_order"), "outward");
+  for (const std::string aim : {"field", "goal"}) {
+    const std::string args = "phase2 --stand " + kStand +
+                             " --grid 6x4 --blocks half --start-order outward --episodes 8 --batch 4"
+                             " --eval-kicks 1 --goalie none --seed 9 --quiet --aim " + aim + " --out ";
+    ASSERT_EQ(Kicklab(args + P("a.json") + " --jobs 1").status, 0);
+    ASSERT_EQ(Kicklab(args + P("b.json") + " --jobs 2").status, 0);
+    const auto a = Json("a.json"), b = Json("b.json");
+    EXPECT_EQ(a.at("payload").at("greedy"), b.at("payload").at("greedy")) << aim;
+    EXPECT_EQ(a.at("payload").at("q_table").at("checksum"),
+              b.at("payload").at("q_table").at("checksum")) << aim;
+    // the attacking half of a 6 x 4 grid: 3 columns x 4 rows
+    EXPECT_EQ(a.at("payload").at("start_blocks").size(), 12u);
+    EXPECT_EQ(a.at("created_by").at("config").at("start_order"), "outward");
+  }
 }
 
 TEST_F(FieldCli, AGoalFramePolicyIsReadInItsFrameByEvaluateAndRender) {
