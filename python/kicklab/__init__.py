@@ -295,14 +295,12 @@ def train(stand: Optional[str | os.PathLike[str]] = None, skill: str = "ut",
           gamma: float = 0.9, alpha: float | str = 1.0, initial_q: float = 0.0,
           start_mouth_q: float = 0.0, aim: str = "field", max_kicks: int = 10,
           batch_size: int = 16, seed: int = 1, jobs: int = 0, cached_wind_up: bool = True,
-          eval_kicks: int = 20,
-          out: Optional[str | os.PathLike[str]] = None) -> TrainResult:
+          eval_kicks: int = 20, out: Optional[str | os.PathLike[str]] = None) -> TrainResult:
     """Phase 2 as ``kicklab phase2``: Q-learning from the start ``blocks`` (table3, half, all or
     "X,Y;X,Y") against ``goalie``, from the stand of a phase-1 table (``stand``) or the given
     skill, radius and offset. ``alpha="visits"`` is the running mean 1/n(s,a). ``aim="goal"``
     measures the kick angles from the ball's bearing to the goal centre (``--aim goal``).
-    ``out``: also
-    write the policy table (with its Q-table sidecar), which ``evaluate`` reads."""
+    ``out``: also write the policy table (with its Q-table sidecar), which ``evaluate`` reads."""
     if stand is not None:
         t = read_table(stand, "phase1")
         skill, radius, offset = t.config["skill"], t.payload["radius_m"], t.payload["offset_m"]
