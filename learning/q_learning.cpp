@@ -116,7 +116,7 @@ KickRequest QLearner::RequestOf(int i) const {
   r.ball_x = s.ball_x;
   r.ball_y = s.ball_y;
   r.action = s.pending_action;
-  r.angle = KickAngle(config_.aim, s.pending_action, s.ball_x, s.ball_y, BaselineConfig{}.goal_x);
+  r.angle = KickAngle(config_.aim, s.pending_action, s.ball_x, s.ball_y);
   return r;
 }
 

@@ -62,8 +62,8 @@ AimFn GreedyAim(const learning::FieldGrid& grid, const learning::QTable& table,
                 learning::AimFrame aim) {
   return [&grid, &table, aim](double x, double y) {
     const int b = grid.BlockOf(x, y);
-    return learning::KickAngle(aim, b < 0 ? learning::kStraightAction : table.GreedyAction(b), x, y,
-                               learning::BaselineConfig{}.goal_x);
+    const int action = b < 0 ? learning::kStraightAction : table.GreedyAction(b);
+    return learning::KickAngle(aim, action, x, y);
   };
 }
 

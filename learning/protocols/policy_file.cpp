@@ -188,8 +188,7 @@ learning::QLearnerState ReadLearnerState(const std::string& path, const nlohmann
     s.config.start_order = learning::QLearnerConfig::StartOrder::kOutward;
     s.config.sweep_episodes = cfg.Integer("episodes", 1, std::int64_t{1} << 40);
   }
-  if (cfg.Has("aim"))  // absent: the paper's field frame (phase2.cpp)
-    s.config.aim = AimOfConfig(path, config);
+  s.config.aim = AimOfConfig(path, config);  // absent: the paper's field frame (phase2.cpp)
   s.config.initial_q = cfg.Number("initial_q");
   s.config.start_mouth_q = cfg.Number("start_mouth_q");
   s.config.batch_size = IntField(cfg, "batch_size", 1, 4096);
