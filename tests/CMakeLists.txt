@@ -34,8 +34,9 @@ foreach(area core robot_models sim learning protocols render monitor tools)
   endif()
 endforeach()
 
-# issue 7: one small MPI job (mpirun -np 2) must write the same policy table, byte for byte, as the
-# single-process --jobs 2 run; only when kicklab links MPI and an mpirun/mpiexec was found
+# issues 7 and 16: small MPI jobs (mpirun -np 2), 14-point style and attacking half, must write the
+# same policy tables, byte for byte, as single-process --jobs 2 runs; only when kicklab links MPI and
+# an mpirun/mpiexec was found
 if(MPI_CXX_FOUND AND MPIEXEC_EXECUTABLE AND TARGET kicklab)
   add_test(NAME MpiTest.Phase2TableMatchesSingleProcess
            COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/tools/mpi_phase2_test.sh $<TARGET_FILE:kicklab>

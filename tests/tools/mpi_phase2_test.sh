@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
-# One small phase-2 run twice, with --jobs 2 (forked workers) and under `mpirun -np 2` (MPI ranks),
-# and the written tables compared byte for byte (issue 7; docs/parallelism.md: rank 0 writes the same
-# table as --jobs N). Registered by tests/CMakeLists.txt only when kicklab was built with MPI.
+# Small phase-2 runs, each twice, with --jobs 2 (forked workers) and under `mpirun -np 2` (MPI
+# ranks), and the written tables compared byte for byte (issue 7; docs/parallelism.md: rank 0 writes
+# the same table as --jobs N): two listed start blocks, and the attacking half of a coarse grid
+# trained from the goal outward in the goal frame (issue 16). Registered by tests/CMakeLists.txt
+# only when kicklab was built with MPI.
 #
 #   mpi_phase2_test.sh KICKLAB MPIEXEC STAND_JSON
 #
@@ -25,12 +27,15 @@ stand=$(realpath "$3")
 
 work=$(mktemp -d "${TMPDIR:-/tmp}/kicklab_mpi_test.XXXXXX")
 trap 'rm -rf "$work"' EXIT
-mkdir "$work/single" "$work/mpi"
 
 # 8 episodes in rounds of 4 kicks, then 2 greedy check kicks per block: every RunUnits call has
 # 2 to 4 units, so both ranks compute units in every round
-args=(phase2 --stand "$stand" --blocks "12,0;12,2" --episodes 8 --batch 4 --goalie standing
-      --eval-kicks 2 --seed 7 --jobs 2 --quiet --out policy.json)
+listed=(phase2 --stand "$stand" --blocks "12,0;12,2" --episodes 8 --batch 4 --goalie standing
+        --eval-kicks 2 --seed 7 --jobs 2 --quiet --out policy.json)
+# the 12 attacking-half blocks of a 6 x 4 grid, outward, chains continuing into untrained blocks
+half=(phase2 --stand "$stand" --grid 6x4 --blocks half --start-order outward --aim goal
+      --episodes 8 --batch 4 --goalie diving --eval-kicks 1 --seed 9 --jobs 2 --quiet
+      --out policy.json)
 
 default_flags="--oversubscribe --bind-to none --mca pml ob1 --mca btl self,vader"
 default_flags+=" --mca btl_vader_single_copy_mechanism none --mca plm_rsh_agent false"
@@ -47,31 +52,48 @@ if ! probe=$(timeout 60 "$mpiexec" "${mpi_flags[@]}" -np 2 true 2>&1); then
   exit 77
 fi
 
-echo "single process: kicklab ${args[*]}"
-(cd "$work/single" && timeout 300 "$kicklab" "${args[@]}")
-echo "mpi: $mpiexec ${mpi_flags[*]} -np 2 kicklab ${args[*]}"
-(cd "$work/mpi" && timeout 300 "$mpiexec" "${mpi_flags[@]}" -np 2 "$kicklab" "${args[@]}")
-
-status=0
-single_files=$(cd "$work/single" && ls -A)
-mpi_files=$(cd "$work/mpi" && ls -A)
-if [ "$single_files" != "$mpi_files" ]; then
-  echo "FAIL: different files written" >&2
-  echo "  --jobs 2: $single_files" >&2
-  echo "  mpirun:   $mpi_files" >&2
-  status=1
-fi
-sidecars=$(cd "$work/single" && ls -- *.qtab 2>/dev/null || true)
-if [ "$(echo "$sidecars" | grep -c '\.qtab$')" != 1 ]; then
-  echo "FAIL: expected one .qtab sidecar beside policy.json, found: ${sidecars:-none}" >&2
-  status=1
-fi
-for f in policy.json $sidecars; do
-  if ! cmp "$work/single/$f" "$work/mpi/$f"; then
-    echo "FAIL: $f differs between --jobs 2 and mpirun -np 2" >&2
-    if [ "$f" = policy.json ]; then diff "$work/single/$f" "$work/mpi/$f" | head -40 >&2 || true; fi
+# compare NAME ARGS...: run ARGS in $work/NAME/{single,mpi}; 0 when both wrote the same files
+compare() {
+  local name=$1 dir=$work/$1 status=0
+  shift
+  mkdir -p "$dir/single" "$dir/mpi"
+  echo "[$name] single process: kicklab $*"
+  # (set -e does not reach into a function called beside ||: each run's status is checked)
+  if ! (cd "$dir/single" && timeout 300 "$kicklab" "$@"); then
+    echo "FAIL [$name]: the --jobs 2 run failed" >&2
+    return 1
+  fi
+  echo "[$name] mpi: $mpiexec ${mpi_flags[*]} -np 2 kicklab $*"
+  if ! (cd "$dir/mpi" && timeout 300 "$mpiexec" "${mpi_flags[@]}" -np 2 "$kicklab" "$@"); then
+    echo "FAIL [$name]: the mpirun -np 2 run failed" >&2
+    return 1
+  fi
+  local single_files mpi_files sidecars
+  single_files=$(cd "$dir/single" && ls -A)
+  mpi_files=$(cd "$dir/mpi" && ls -A)
+  if [ "$single_files" != "$mpi_files" ]; then
+    echo "FAIL [$name]: different files written" >&2
+    echo "  --jobs 2: $single_files" >&2
+    echo "  mpirun:   $mpi_files" >&2
     status=1
   fi
-done
-[ "$status" = 0 ] && echo "OK: policy.json and $sidecars are byte-identical (--jobs 2 vs mpirun -np 2)"
+  sidecars=$(cd "$dir/single" && ls -- *.qtab 2>/dev/null || true)
+  if [ "$(echo "$sidecars" | grep -c '\.qtab$')" != 1 ]; then
+    echo "FAIL [$name]: expected one .qtab sidecar beside policy.json, found: ${sidecars:-none}" >&2
+    status=1
+  fi
+  for f in policy.json $sidecars; do
+    if ! cmp "$dir/single/$f" "$dir/mpi/$f"; then
+      echo "FAIL [$name]: $f differs between --jobs 2 and mpirun -np 2" >&2
+      if [ "$f" = policy.json ]; then diff "$dir/single/$f" "$dir/mpi/$f" | head -40 >&2 || true; fi
+      status=1
+    fi
+  done
+  [ "$status" = 0 ] && echo "OK [$name]: policy.json and $sidecars are byte-identical (--jobs 2 vs mpirun -np 2)"
+  return "$status"
+}
+
+status=0
+compare listed "${listed[@]}" || status=1
+compare half "${half[@]}" || status=1
 exit "$status"
