@@ -9,6 +9,8 @@
 #include <numbers>
 #include <string>
 
+#include "learning/baseline.h"
+
 namespace learning {
 
 inline constexpr int kNumActions = 361;
@@ -33,8 +35,9 @@ std::string AimFrameName(AimFrame frame);
 // InputError naming `what` unless "field" or "goal"
 AimFrame ParseAimFrame(const std::string& what, const std::string& name);
 // the kick direction (rad, CCW from +x, wrapped into (-pi, pi]) of `action` for a ball at
-// (ball_x, ball_y); kField ignores the ball. goal_x: the opponent goal line (SimSpark's, as
-// BaselineConfig::goal_x). Throws std::out_of_range like AngleOfAction.
-double KickAngle(AimFrame frame, int action, double ball_x, double ball_y, double goal_x = 15.0);
+// (ball_x, ball_y); kField ignores the ball. goal_x: the opponent goal line, by default the one
+// the hand-coded kick aims at. Throws std::out_of_range like AngleOfAction.
+double KickAngle(AimFrame frame, int action, double ball_x, double ball_y,
+                 double goal_x = BaselineConfig{}.goal_x);
 
 }  // namespace learning
