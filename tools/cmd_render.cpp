@@ -9,7 +9,6 @@
 #include "core/seed_streams.h"
 #include "learning/annealing.h"
 #include "learning/field_grid.h"
-#include "learning/kick_actions.h"
 #include "learning/protocols/field_eval.h"
 #include "learning/protocols/policy_file.h"
 #include "learning/protocols/stand.h"
@@ -129,8 +128,7 @@ void RunPolicy(const PolicyRenderOptions& o) {
     m.visited = p.table.StateVisits(b) > 0;
     m.start = std::find(p.start_blocks.begin(), p.start_blocks.end(), b) != p.start_blocks.end();
     if (m.visited) {
-      const Eigen::Vector2d c = p.grid.Centre(b);  // the arrow's direction from the block centre
-      m.greedy_angle_rad = learning::KickAngle(p.aim, p.table.GreedyAction(b), c.x(), c.y());
+      m.greedy_angle_rad = protocols::GreedyAngleAtCentre(p.table, p.grid, p.aim, b);
       m.max_q = p.table.MaxValue(b);
     }
     blocks.push_back(m);

@@ -118,9 +118,7 @@ FieldReport RunFieldEval(KickMdp& mdp, const learning::QTable& table, learning::
     r.x = c.x(), r.y = c.y();
     r.starts = o.starts_per_block;
     r.visited = table.StateVisits(r.block) > 0;
-    // the direction from the block centre, as the map draws it
-    const int action = r.visited ? table.GreedyAction(r.block) : learning::kStraightAction;
-    r.angle_rad = learning::KickAngle(aim, action, r.x, r.y);
+    r.angle_rad = GreedyAngleAtCentre(table, grid, aim, r.block);
     for (int t = 0; t < o.starts_per_block; ++t) {
       const Chain& l = learned[bi * o.starts_per_block + t];
       const Chain& h = handcoded[bi * o.starts_per_block + t];

@@ -6,6 +6,13 @@
 
 namespace protocols {
 
+double GreedyAngleAtCentre(const learning::QTable& table, const learning::FieldGrid& grid,
+                           learning::AimFrame aim, int block) {
+  const int action = table.StateVisits(block) > 0 ? table.GreedyAction(block) : learning::kStraightAction;
+  const auto c = grid.Centre(block);
+  return learning::KickAngle(aim, action, c.x(), c.y());
+}
+
 void WritePolicy(const std::string& path, const learning::QLearner& learner,
                  const std::vector<int>& start_blocks, const Stand& stand,
                  const nlohmann::json& evaluated, const learning::TableHeader& header) {
@@ -18,7 +25,7 @@ void WritePolicy(const std::string& path, const learning::QLearner& learner,
     const int a = q.GreedyAction(b);
     const auto c = grid.Centre(b);
     greedy.push_back({{"block", b}, {"x", c.x()}, {"y", c.y()}, {"action", a},
-                      {"angle_rad", learning::KickAngle(learner.Config().aim, a, c.x(), c.y())},
+                      {"angle_rad", GreedyAngleAtCentre(q, grid, learner.Config().aim, b)},
                       {"q", q.Value(b, a)},
                       {"visits", q.StateVisits(b)}});
   }

@@ -30,6 +30,11 @@ learning::FieldGrid GridOfConfig(const std::string& path, const nlohmann::json& 
 // InputError naming `path` and the field for any other value
 learning::AimFrame AimOfConfig(const std::string& path, const nlohmann::json& config);
 
+// a block's arrow: the direction of its greedy action (the straight kick if never visited) from the
+// block centre, as the policy file records it and the maps draw it
+double GreedyAngleAtCentre(const learning::QTable& table, const learning::FieldGrid& grid,
+                           learning::AimFrame aim, int block);
+
 void WritePolicy(const std::string& path, const learning::QLearner& learner,
                  const std::vector<int>& start_blocks, const Stand& stand,
                  const nlohmann::json& evaluated, const learning::TableHeader& header);
