@@ -2,7 +2,10 @@
 // ball, with its aim and seed, and the chain ends on a goal, a failure or its last kick.
 #include <gtest/gtest.h>
 
+#include "learning/baseline.h"
+#include "learning/field_grid.h"
 #include "learning/protocols/chains.h"
+#include "sim/specs.h"
 
 namespace {
 
@@ -25,6 +28,13 @@ void Replay(FakeKicks& fake, int max_kicks) {
   protocols::ReplayChain(stand, 1, 2, [](double x, double y) { return x + 10 * y; }, max_kicks,
                          [](int kick) { return static_cast<std::uint64_t>(100 + kick); },
                          [&](const sim::KickScenario& s) { return fake(s); });
+}
+
+// learning keeps its own copy of the goal line (it does not link sim); the hand-coded chain aims at
+// it while sim scores at the field's half-length, so the two must agree
+TEST(HandCodedChain, AimsAtTheGoalLineSimScoresOn) {
+  EXPECT_EQ(learning::BaselineConfig{}.goal_x, sim::FieldSpec{}.HalfLength());
+  EXPECT_EQ(learning::FieldGrid{}.Length(), sim::FieldSpec{}.length_m);
 }
 
 TEST(ReplayChain, EachKickStartsWhereTheLastLeftTheBall) {
