@@ -46,4 +46,11 @@ double KickAngle(AimFrame frame, int action, double ball_x, double ball_y, doubl
   return angle;
 }
 
+double KickActions::Angle(int action, double ball_x, double ball_y) const {
+  if (action != kGapAction || !HasGapKick()) return KickAngle(aim_, action, ball_x, ball_y);
+  const BaselineConfig goal;
+  if (ball_x >= goal.goal_x) return 0.0;
+  return HandCodedKick(ball_x, ball_y, goalie_y_(ball_x, ball_y), goal).angle;
+}
+
 }  // namespace learning

@@ -6,6 +6,7 @@
 // actions; the project brief fixes 361 actions. 361 actions over the full interval means a step of
 // pi/360 (0.5 deg); "a * pi/720 for a in [0, 360]" would only reach angle 0. We keep 361 and the
 // full interval; set kNumActions = 721 for the paper's resolution (everything else follows).
+#include <functional>
 #include <numbers>
 #include <string>
 
@@ -39,5 +40,31 @@ AimFrame ParseAimFrame(const std::string& what, const std::string& name);
 // the hand-coded kick aims at. Throws std::out_of_range like AngleOfAction.
 double KickAngle(AimFrame frame, int action, double ball_x, double ball_y,
                  double goal_x = BaselineConfig{}.goal_x);
+
+// Beyond the paper (phase2 --gap-action): one more action after the angles, the hand-coded kick
+// (baseline.h) aimed from the exact ball position beside the goalie. One angle per block cannot
+// aim from the exact position; with this action the hand-coded chain (goal centre, then the gap)
+// lies inside the policy class, in the goal frame.
+inline constexpr int kGapAction = kNumActions;
+
+// where the striker takes the goalie's y to be for a ball at (x, y); the gap kick aims beside it
+using GoalieYFn = std::function<double(double x, double y)>;
+
+// the actions of one table: the kNumActions angles in `aim`, plus kGapAction when given a goalie
+class KickActions {
+ public:
+  explicit KickActions(AimFrame aim = AimFrame::kField, GoalieYFn goalie_y = {})
+      : aim_(aim), goalie_y_(std::move(goalie_y)) {}
+  AimFrame Aim() const { return aim_; }
+  bool HasGapKick() const { return static_cast<bool>(goalie_y_); }
+  int Count() const { return kNumActions + (HasGapKick() ? 1 : 0); }
+  // KickAngle for the angles; the gap kick's direction (a ball on or behind the goal line, only at
+  // the field's edge, is kicked straight); std::out_of_range outside [0, Count())
+  double Angle(int action, double ball_x, double ball_y) const;
+
+ private:
+  AimFrame aim_;
+  GoalieYFn goalie_y_;
+};
 
 }  // namespace learning

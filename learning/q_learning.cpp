@@ -70,9 +70,15 @@ double LearningRate(const QLearnerConfig& c, const QTable& q, int state, int act
 }
 
 QLearner::QLearner(const QLearnerConfig& config, const FieldGrid& grid,
-                   std::vector<int> start_blocks, std::uint64_t seed)
-    : config_(config), grid_(grid), start_blocks_(std::move(start_blocks)), seed_(seed) {
+                   std::vector<int> start_blocks, std::uint64_t seed, GoalieYFn goalie_y)
+    : config_(config),
+      actions_(config.aim, config.gap_action ? std::move(goalie_y) : GoalieYFn{}),
+      grid_(grid),
+      start_blocks_(std::move(start_blocks)),
+      seed_(seed) {
   ValidateQLearnerConfig(config_);
+  Require(actions_.HasGapKick() == config_.gap_action,
+          "q-learning: field 'gap_action': expected the goalie's model for the gap kick");
   Require(!start_blocks_.empty(), "q-learning: start blocks: expected at least one block");
   for (int b : start_blocks_) {
     Require(grid_.IsBlock(b), "q-learning: start block " + std::to_string(b) +
@@ -85,13 +91,14 @@ QLearner::QLearner(const QLearnerConfig& config, const FieldGrid& grid,
   outward_blocks_ = start_blocks_;
   std::stable_sort(outward_blocks_.begin(), outward_blocks_.end(),
                    [&](int a, int b) { return distance(a) < distance(b); });
-  q_ = QTable(grid_.NumStates(), kNumActions, config_.initial_q);
+  const int num_actions = actions_.Count();
+  q_ = QTable(grid_.NumStates(), num_actions, config_.initial_q);
   if (config_.start_mouth_q > 0.0) {
     for (int b : start_blocks_) {
       const auto c = grid_.Centre(b);
       if (c.x() >= goal.goal_x) continue;
-      for (int a = 0; a < kNumActions; ++a) {
-        const double angle = KickAngle(config_.aim, a, c.x(), c.y(), goal.goal_x);
+      for (int a = 0; a < num_actions; ++a) {
+        const double angle = actions_.Angle(a, c.x(), c.y());
         const double y = c.y() + (goal.goal_x - c.x()) * std::tan(angle);
         if (std::abs(angle) < 0.5 * std::numbers::pi && std::abs(y) < goal.post_y)
           q_.SetValue(b, a, config_.start_mouth_q);
@@ -100,7 +107,7 @@ QLearner::QLearner(const QLearnerConfig& config, const FieldGrid& grid,
   }
   // terminal states have no future: their Q stays 0 whatever initial_q is
   for (int s : {grid_.GoalState(), grid_.FailState()}) {
-    for (int a = 0; a < kNumActions; ++a) q_.SetValue(s, a, 0.0);
+    for (int a = 0; a < num_actions; ++a) q_.SetValue(s, a, 0.0);
   }
   slots_.assign(config_.batch_size, QLearnerSlot{});
   slot_rngs_.assign(config_.batch_size, core::Rng(seed_));
@@ -116,7 +123,7 @@ KickRequest QLearner::RequestOf(int i) const {
   r.ball_x = s.ball_x;
   r.ball_y = s.ball_y;
   r.action = s.pending_action;
-  r.angle = KickAngle(config_.aim, s.pending_action, s.ball_x, s.ball_y);
+  r.angle = actions_.Angle(s.pending_action, s.ball_x, s.ball_y);
   return r;
 }
 
@@ -292,17 +299,18 @@ QLearnerState QLearner::State() const {
   return st;
 }
 
-QLearner QLearner::FromState(const QLearnerState& st) {
+QLearner QLearner::FromState(const QLearnerState& st, GoalieYFn goalie_y) {
   // the constructor validates config, grid and start blocks
   QLearner l(st.config, FieldGrid(st.grid_columns, st.grid_rows, st.grid_length, st.grid_width),
-             st.start_blocks, st.seed);
+             st.start_blocks, st.seed, std::move(goalie_y));
   const std::string where = "q-learning state: ";
-  Require(st.num_states == l.grid_.NumStates() && st.num_actions == kNumActions,
+  const int num_actions = l.actions_.Count();
+  Require(st.num_states == l.grid_.NumStates() && st.num_actions == num_actions,
           where + "table size: expected " + std::to_string(l.grid_.NumStates()) + " states x " +
-              std::to_string(kNumActions) + " actions");
+              std::to_string(num_actions) + " actions");
   l.q_ = QTable::FromData(st.num_states, st.num_actions, st.q, st.visits);
   for (int s : {l.grid_.GoalState(), l.grid_.FailState()}) {
-    for (int a = 0; a < kNumActions; ++a) {
+    for (int a = 0; a < num_actions; ++a) {
       Require(l.q_.Value(s, a) == 0.0, where + "terminal state " + std::to_string(s) +
                                            ": expected Q values of 0");
     }
@@ -340,7 +348,7 @@ QLearner QLearner::FromState(const QLearnerState& st) {
                 l.grid_.BlockOf(s.ball_x, s.ball_y) == s.state,
             slot + "ball position: expected a point in the slot's block");
     if (st.awaiting_outcomes) {
-      Require(s.pending_action >= 0 && s.pending_action < kNumActions,
+      Require(s.pending_action >= 0 && s.pending_action < num_actions,
               slot + "pending_action: expected an action while awaiting outcomes");
     } else {
       Require(s.pending_action == -1, slot + "pending_action: expected -1 between rounds");

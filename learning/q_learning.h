@@ -40,6 +40,9 @@ struct QLearnerConfig {
   StartOrder start_order = StartOrder::kRandom;
   std::int64_t sweep_episodes = 0;  // with kOutward, >= 1 (phase 2: its episode count)
   AimFrame aim = AimFrame::kField;  // what the actions' angles are measured from (kick_actions.h)
+  // one more action, kGapAction: the hand-coded gap kick (kick_actions.h; beyond the paper). The
+  // learner then needs the goalie's model (QLearner's goalie_y)
+  bool gap_action = false;
   int max_kicks_per_episode = 10;  // >= 1; a chain still running after this many kicks ends unscored
   int batch_size = 16;             // episodes in flight per round, >= 1 (changes the result)
   RewardSpec reward;               // Eq. 4, lambda = 100, phi = 10
@@ -79,7 +82,7 @@ struct KickRequest {
   double ball_x = 0.0;        // m, ball position before the kick
   double ball_y = 0.0;        // m
   int action = 0;             // kick action (kick_actions.h)
-  double angle = 0.0;         // rad, KickAngle(config.aim, action, ball_x, ball_y)
+  double angle = 0.0;         // rad, the learner's KickActions::Angle(action, ball_x, ball_y)
 };
 
 struct KickOutcomeLite {
@@ -147,9 +150,10 @@ class QLearner {
   static constexpr std::int64_t kNoLimit = std::numeric_limits<std::int64_t>::max();
   static constexpr int kRecentWindow = 100;
 
-  // start_blocks: non-empty, each a block of grid; throws core::InputError
+  // start_blocks: non-empty, each a block of grid; goalie_y: the goalie's model, required with
+  // config.gap_action (and unused without); throws core::InputError
   QLearner(const QLearnerConfig& config, const FieldGrid& grid, std::vector<int> start_blocks,
-           std::uint64_t seed);
+           std::uint64_t seed, GoalieYFn goalie_y = {});
 
   // one kick per active slot, in slot order; free slots start new episodes first (episode index
   // < episode_limit). A greedy pick skips the never-tried actions already proposed this round in
@@ -170,6 +174,7 @@ class QLearner {
   void Train(const std::function<KickOutcomeLite(const KickRequest&)>& env, std::int64_t episodes);
 
   const QTable& Table() const { return q_; }
+  const KickActions& Actions() const { return actions_; }
   const FieldGrid& Grid() const { return grid_; }
   const QLearnerConfig& Config() const { return config_; }
   std::int64_t EpisodesStarted() const { return counts_.next_episode; }
@@ -185,14 +190,15 @@ class QLearner {
   const std::vector<EpisodeRecord>& LastFinished() const { return last_finished_; }
 
   QLearnerState State() const;
-  // throws core::InputError if the state is inconsistent
-  static QLearner FromState(const QLearnerState& state);
+  // throws core::InputError if the state is inconsistent; goalie_y as for the constructor
+  static QLearner FromState(const QLearnerState& state, GoalieYFn goalie_y = {});
 
  private:
   KickRequest RequestOf(int slot_index) const;
   void FinishEpisode(QLearnerSlot& slot, bool scored, bool capped, double reward);
 
   QLearnerConfig config_;
+  KickActions actions_;
   FieldGrid grid_;
   std::vector<int> start_blocks_;
   std::vector<int> outward_blocks_;  // start_blocks_ sorted from the goal outward

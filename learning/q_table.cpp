@@ -72,15 +72,17 @@ int QTable::GreedyAction(int state) const { return GreedyActionExcept(state, {})
 int QTable::GreedyActionExcept(int state, const std::vector<int>& excluded) const {
   CheckState(state, num_states_);
   const double* row = &q_[Index(state, 0)];
-  // distance from the middle in half-steps (integers, so the tie-break is exact)
-  auto twice_dist = [this](int a) { return std::abs(2 * a - (num_actions_ - 1)); };
+  // distance from the middle action, rounded down: the straight kick for kNumActions angles, and
+  // still for them plus the gap kick after them (kick_actions.h), which then loses every tie
+  const int middle = (num_actions_ - 1) / 2;
+  auto dist = [middle](int a) { return std::abs(a - middle); };
   auto is_excluded = [&](int a) {
     return std::find(excluded.begin(), excluded.end(), a) != excluded.end();
   };
   int best = -1;
   for (int a = 0; a < num_actions_; ++a) {
     if (is_excluded(a)) continue;
-    if (best < 0 || row[a] > row[best] || (row[a] == row[best] && twice_dist(a) < twice_dist(best)))
+    if (best < 0 || row[a] > row[best] || (row[a] == row[best] && dist(a) < dist(best)))
       best = a;
   }
   return best < 0 ? GreedyActionExcept(state, {}) : best;

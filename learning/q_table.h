@@ -23,7 +23,8 @@ class QTable {
   std::uint32_t Visits(int state, int action) const { return visits_[Index(state, action)]; }
   void AddVisit(int state, int action) { ++visits_[Index(state, action)]; }
   void SetVisits(int state, int action, std::uint32_t n) { visits_[Index(state, action)] = n; }
-  // greedy action; ties go to the action nearest the middle of the range (kickAngle 0), then lower
+  // greedy action; ties go to the action nearest the middle one, (NumActions() - 1) / 2 rounded
+  // down (kickAngle 0), then lower
   int GreedyAction(int state) const;
   // the same among the actions not in `excluded`; GreedyAction(state) if that leaves none
   int GreedyActionExcept(int state, const std::vector<int>& excluded) const;

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -68,6 +69,29 @@ TEST(KickActionsTest, GoalFrameMeasuresFromTheBearingOfTheGoalCentre) {
   } catch (const core::InputError& e) {
     EXPECT_STREQ(e.what(), "--aim: expected 'field' or 'goal', got 'Goal'");
   }
+}
+
+// the gap kick is the hand-coded kick from the exact ball position beside the modelled goalie; a set
+// without a goalie model has only the angles
+TEST(KickActionsTest, TheGapKickAimsFromTheExactBallBesideTheModelledGoalie) {
+  const KickActions angles(AimFrame::kGoal);
+  EXPECT_FALSE(angles.HasGapKick());
+  EXPECT_EQ(angles.Count(), kNumActions);
+  EXPECT_THROW(angles.Angle(kGapAction, 12.0, 1.0), std::out_of_range);
+  const auto goalie_y = [](double, double y) { return 0.3 * y; };
+  const KickActions with_gap(AimFrame::kGoal, goalie_y);
+  EXPECT_TRUE(with_gap.HasGapKick());
+  EXPECT_EQ(with_gap.Count(), kNumActions + 1);
+  const std::pair<double, double> balls[] = {{12.0, 1.0}, {12.4, 1.3}, {3.0, -6.0}};
+  for (const auto& [x, y] : balls)
+    EXPECT_EQ(with_gap.Angle(kGapAction, x, y), HandCodedKick(x, y, 0.3 * y).angle) << x << ", " << y;
+  // two balls of one block: two directions, each at the middle of its own larger gap
+  EXPECT_NE(with_gap.Angle(kGapAction, 12.0, 1.0), with_gap.Angle(kGapAction, 12.4, 1.3));
+  for (int a : {0, kStraightAction, kNumActions - 1})
+    EXPECT_EQ(with_gap.Angle(a, 12.0, 1.0), KickAngle(AimFrame::kGoal, a, 12.0, 1.0));
+  EXPECT_EQ(with_gap.Angle(kGapAction, 15.0, 0.5), 0.0);  // on the goal line: straight
+  EXPECT_THROW(with_gap.Angle(kGapAction + 1, 12.0, 1.0), std::out_of_range);
+  EXPECT_THROW(with_gap.Angle(-1, 12.0, 1.0), std::out_of_range);
 }
 
 }  // namespace

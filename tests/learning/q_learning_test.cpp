@@ -180,6 +180,43 @@ TEST(QLearnerTest, GoalFrameAimsEachKickFromItsBallAndMarksTheMouthInThatFrame) 
   EXPECT_EQ(QLearner::FromState(learner.State()).Config().aim, AimFrame::kGoal);
 }
 
+// the gap kick: one more action, optimistic like the angles into the mouth, kicked from each ball's
+// own position beside the modelled goalie, kept across a checkpoint; it needs the goalie's model
+TEST(QLearnerTest, TheGapActionIsOneMoreActionAimedBesideTheModelledGoalie) {
+  QLearnerConfig c;
+  c.aim = AimFrame::kGoal;
+  c.gap_action = true;
+  c.start_mouth_q = 110.5;
+  c.epsilon = 0.0;
+  c.batch_size = 4;
+  const FieldGrid grid;
+  const int block = grid.BlockOf(12.1, 3.1);
+  EXPECT_THROW(QLearner(c, grid, {block}, 5), core::InputError);  // no goalie model
+  const GoalieYFn goalie_y = [](double, double y) { return 0.2 * y; };
+  const QLearner learner(c, grid, {block}, 5, goalie_y);
+  EXPECT_EQ(learner.Table().NumActions(), kNumActions + 1);
+  EXPECT_EQ(learner.Table().Value(block, kGapAction), 110.5);  // it aims into the mouth
+  EXPECT_EQ(learner.Table().Value(grid.GoalState(), kGapAction), 0.0);
+  // make the gap kick the greedy action: the first slot kicks it from its own ball (the others try
+  // other untried actions, as for any action in one round)
+  QLearnerState st = learner.State();
+  st.q[static_cast<std::size_t>(block) * st.num_actions + kGapAction] = 200.0;
+  QLearner greedy_gap = QLearner::FromState(st, goalie_y);
+  const auto requests = greedy_gap.ProposeKicks();
+  ASSERT_EQ(requests.size(), 4u);
+  const KickRequest& r = requests[0];
+  EXPECT_EQ(r.action, kGapAction);
+  EXPECT_EQ(r.angle, HandCodedKick(r.ball_x, r.ball_y, 0.2 * r.ball_y).angle);
+  for (const KickRequest& other : requests)
+    EXPECT_EQ(other.angle, greedy_gap.Actions().Angle(other.action, other.ball_x, other.ball_y));
+  EXPECT_TRUE(QLearner::FromState(greedy_gap.State(), goalie_y).Config().gap_action);
+  EXPECT_THROW(QLearner::FromState(greedy_gap.State()), core::InputError);
+  // a table of the angles only does not load as a gap table
+  QLearnerState angles_only = learner.State();
+  angles_only.config.gap_action = false;
+  EXPECT_THROW(QLearner::FromState(angles_only), core::InputError);
+}
+
 TEST(QLearnerTest, OneRoundNeverProposesTheSameGreedyActionTwiceInAState) {
   QLearnerConfig c;
   c.epsilon = 0.0;

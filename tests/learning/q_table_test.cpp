@@ -39,8 +39,23 @@ TEST(QTableTest, GreedyTieBreakTowardMiddleThenLower) {
   EXPECT_EQ(t.GreedyAction(0), 60);
   t.SetValue(0, 0, 2.5);
   EXPECT_EQ(t.GreedyAction(0), 0);  // a strictly larger value beats any tie rule
-  QTable even(1, 4, 0.0);          // middle 1.5: actions 1 and 2 tie, lower wins
+  QTable even(1, 4, 0.0);          // middle (4 - 1) / 2 = 1, rounded down
   EXPECT_EQ(even.GreedyAction(0), 1);
+}
+
+// with the gap kick after the 361 angles the straight kick is still the middle one, the angles'
+// ties stay symmetric about it, and the gap kick loses every tie
+TEST(QTableTest, TheGapKickAfterTheAnglesKeepsTheTieRule) {
+  QTable t(1, 362, 0.0);
+  EXPECT_EQ(t.GreedyAction(0), 180);
+  t.SetValue(0, 179, 1.0);
+  t.SetValue(0, 181, 1.0);
+  EXPECT_EQ(t.GreedyAction(0), 179);  // equally far from 180: the lower
+  t.SetValue(0, 361, 1.0);
+  t.SetValue(0, 0, 1.0);
+  EXPECT_EQ(t.GreedyAction(0), 179);
+  t.SetValue(0, 361, 1.5);
+  EXPECT_EQ(t.GreedyAction(0), 361);
 }
 
 TEST(QTableTest, FromData) {
