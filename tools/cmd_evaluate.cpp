@@ -59,7 +59,8 @@ void RunField(const EvaluateFlags& f, sim::KickContext& ctx, const sim::KickCont
   o.jobs = f.run.jobs;
   o.max_kicks = f.run.max_kicks;
   o.progress = !f.quiet;
-  const protocols::FieldReport report = protocols::RunFieldEval(mdp, policy.table, policy.aim, o);
+  const protocols::FieldReport report = protocols::RunFieldEval(
+      mdp, policy.table, protocols::ActionsFor(policy.aim, policy.gap_action, ctx), o);
   const nlohmann::json config = protocols::FieldEvalConfig(
       protocols::ContextConfig(ctx_opts), f.policy, policy.header.physics_fingerprint, report);
   WriteReport(f, ctx, o.seed, config, protocols::FieldEvalPayload(report),
@@ -101,7 +102,8 @@ void Run(const EvaluateFlags& f) {
                              [&](const sim::KickScenario& s) { return chain_log->Run(s); });
     };
   }
-  const protocols::Table3Report report = protocols::RunTable3(mdp, policy.table, policy.aim, o);
+  const protocols::Table3Report report = protocols::RunTable3(
+      mdp, policy.table, protocols::ActionsFor(policy.aim, policy.gap_action, ctx), o);
 
   const nlohmann::json config = protocols::Table3Config(
       protocols::ContextConfig(ctx_opts), f.policy, policy.header.physics_fingerprint, o);

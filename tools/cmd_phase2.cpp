@@ -69,6 +69,7 @@ void AddPhase2Command(CLI::App& app) {
   cmd->add_option("--blocks", o.blocks, "table3 | half | all | X,Y[;X,Y...] start blocks: the 14 Table III points, every block with centre x >= 0, every block, or the blocks of these points (default table3)");
   cmd->add_option("--grid", f->grid, "COLSxROWS, the MDP's uniform grid over the 30 m x 20 m field (default 60x30, the paper's)");
   cmd->add_option("--aim", f->aim, "field | goal: kick angles measured from the field's +x axis (the paper's) or from the bearing of the goal centre, so one angle per block aims at the same goal-line point from anywhere in it (default field)");
+  cmd->add_flag("--gap-action", l.gap_action, "one more action after the angles: the hand-coded kick, aimed from the exact ball position at the larger gap beside the goalie (beyond the paper; with --aim goal the hand-coded chain is then one of the policies)");
   cmd->add_option("--start-order", f->start_order, "random | outward: episodes start uniformly over the start blocks (the paper's), or in one sweep from the goal outward (default random)");
   cmd->add_option("--episodes", o.episodes, "episodes in all (default 2000)")->check(CLI::Range(std::int64_t{1}, std::int64_t{1} << 40));
   cmd->add_option("--goalie", f->goalie, "diving | standing | none (default diving)");

@@ -121,6 +121,12 @@ void RunPolicy(const PolicyRenderOptions& o) {
   std::string mode = o.goalie.empty() ? "" : sim::GoalieModeName(sim::ParseGoalieMode(o.goalie, "--goalie"));
   const protocols::Policy p = protocols::ReadPolicy(o.in);
   if (mode.empty()) mode = p.goalie;
+  const sim::FieldSpec field;
+  // a gap kick aims beside the goalie drawn
+  const learning::KickActions actions(
+      p.aim, p.gap_action ? protocols::StrikersGoalieY(sim::ParseGoalieMode(mode, "--goalie"),
+                                                       sim::GoalieSpec{}, field.HalfLength())
+                          : learning::GoalieYFn{});
   std::vector<render::PolicyBlock> blocks;
   for (int b = 0; b < p.grid.NumBlocks(); ++b) {
     const learning::BlockBounds bb = p.grid.Bounds(b);
@@ -128,12 +134,11 @@ void RunPolicy(const PolicyRenderOptions& o) {
     m.visited = p.table.StateVisits(b) > 0;
     m.start = std::find(p.start_blocks.begin(), p.start_blocks.end(), b) != p.start_blocks.end();
     if (m.visited) {
-      m.greedy_angle_rad = protocols::GreedyAngleAtCentre(p.table, p.grid, p.aim, b);
+      m.greedy_angle_rad = protocols::GreedyAngleAtCentre(p.table, p.grid, actions, b);
       m.max_q = p.table.MaxValue(b);
     }
     blocks.push_back(m);
   }
-  const sim::FieldSpec field;
   // the largest reward: a goal at the post, |ballY| = half the goal width
   const double q_max = learning::GoalReward(field.goal_width_m / 2);
   const render::PolicyChart chart =

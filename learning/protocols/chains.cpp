@@ -58,24 +58,35 @@ void ReplayChain(const Stand& stand, double x, double y, const AimFn& aim, int m
   }
 }
 
+learning::GoalieYFn StrikersGoalieY(sim::GoalieMode mode, const sim::GoalieSpec& spec, double line_x) {
+  if (mode != sim::GoalieMode::kDiving) return [](double, double) { return 0.0; };
+  const double distance = spec.distance_from_line_m;
+  return [distance, line_x](double x, double y) {
+    return sim::Goalie::PositionFor({x, y}, line_x, distance, nullptr).y();
+  };
+}
+
+learning::GoalieYFn StrikersGoalieY(sim::KickContext& ctx) {
+  return StrikersGoalieY(ctx.Setup().goalie_mode, ctx.Setup().goalie_spec,
+                         ctx.GetWorld().Field().HalfLength());
+}
+
+learning::KickActions ActionsFor(learning::AimFrame aim, bool gap_action, sim::KickContext& ctx) {
+  return learning::KickActions(aim, gap_action ? StrikersGoalieY(ctx) : learning::GoalieYFn{});
+}
+
 AimFn GreedyAim(const learning::FieldGrid& grid, const learning::QTable& table,
-                learning::AimFrame aim) {
-  return [&grid, &table, aim](double x, double y) {
+                const learning::KickActions& actions) {
+  return [&grid, &table, actions](double x, double y) {
     const int b = grid.BlockOf(x, y);
     const int action = b < 0 ? learning::kStraightAction : table.GreedyAction(b);
-    return learning::KickAngle(aim, action, x, y);
+    return actions.Angle(action, x, y);
   };
 }
 
 AimFn GapKickAim(sim::KickContext& ctx) {
-  return [&ctx](double x, double y) {
-    double goalie_y = 0.0;
-    if (ctx.Setup().goalie_mode == sim::GoalieMode::kDiving)
-      goalie_y = sim::Goalie::PositionFor({x, y}, ctx.GetWorld().Field().HalfLength(),
-                                          ctx.Setup().goalie_spec.distance_from_line_m, nullptr)
-                     .y();
-    return learning::HandCodedKick(x, y, goalie_y).angle;
-  };
+  const learning::GoalieYFn goalie_y = StrikersGoalieY(ctx);
+  return [goalie_y](double x, double y) { return learning::HandCodedKick(x, y, goalie_y(x, y)).angle; };
 }
 
 AimFn HandCodedChainAim(sim::KickContext& ctx, double shot_range_m) {

@@ -9,9 +9,11 @@
 #include <vector>
 
 #include "learning/field_grid.h"
+#include "learning/kick_actions.h"
 #include "learning/protocols/kick_mdp.h"
 #include "learning/protocols/stand.h"
 #include "learning/q_table.h"
+#include "sim/goalie.h"
 
 namespace protocols {
 
@@ -47,12 +49,18 @@ void ReplayChain(const Stand& stand, double x, double y, const AimFn& aim, int m
                  const std::function<std::uint64_t(int kick)>& seed_of_kick,
                  const std::function<sim::KickOutcome(const sim::KickScenario&)>& kick);
 
-// the greedy action of `table` in the block of (x, y) on `grid`, its angle measured in `aim`;
-// off the grid the straight action
+// where the striker takes the goalie's y to be for a ball at (x, y): its positioning point for the
+// ball when it dives (sim::Goalie::PositionFor, goal line at line_x), else the goal centre's 0
+learning::GoalieYFn StrikersGoalieY(sim::GoalieMode mode, const sim::GoalieSpec& spec, double line_x);
+learning::GoalieYFn StrikersGoalieY(sim::KickContext& context);
+// the actions of a table learned in `aim`, with the gap kick beside context's goalie if gap_action
+learning::KickActions ActionsFor(learning::AimFrame aim, bool gap_action, sim::KickContext& context);
+
+// the greedy action of `table` in the block of (x, y) on `grid`, its angle per `actions`; off the
+// grid the straight action
 AimFn GreedyAim(const learning::FieldGrid& grid, const learning::QTable& table,
-                learning::AimFrame aim);
-// the seed paper's hand-coded kick: the middle of the larger gap beside the goalie, whose y the
-// striker takes to be its positioning point for the ball (0 unless the goalie dives)
+                const learning::KickActions& actions);
+// the seed paper's hand-coded kick: the middle of the larger gap beside StrikersGoalieY
 AimFn GapKickAim(sim::KickContext& context);
 // the hand-coded chain: at the goal centre while the ball is farther than shot_range_m from it,
 // then the gap kick

@@ -87,7 +87,7 @@ std::vector<int> RegionBlocks(const learning::FieldGrid& grid, const std::array<
   return blocks;
 }
 
-FieldReport RunFieldEval(KickMdp& mdp, const learning::QTable& table, learning::AimFrame aim,
+FieldReport RunFieldEval(KickMdp& mdp, const learning::QTable& table, const learning::KickActions& actions,
                          const FieldEvalOptions& o) {
   CheckOptions(o);
   const learning::FieldGrid& grid = mdp.Grid();
@@ -105,7 +105,7 @@ FieldReport RunFieldEval(KickMdp& mdp, const learning::QTable& table, learning::
     }
   const std::uint64_t chain_seed = core::GridSeed(o.seed + 2, 0, 0, 1);
   std::vector<Chain> learned = starts, handcoded = starts;
-  RunChains(mdp, learned, GreedyAim(grid, table, aim), o.max_kicks, chain_seed, o.jobs, true);
+  RunChains(mdp, learned, GreedyAim(grid, table, actions), o.max_kicks, chain_seed, o.jobs, true);
   progress.Report("evaluate --field: learned chains done", 1, 2);
   RunChains(mdp, handcoded, HandCodedChainAim(mdp.Context(), o.shot_range_m), o.max_kicks, chain_seed,
             o.jobs);
@@ -118,7 +118,7 @@ FieldReport RunFieldEval(KickMdp& mdp, const learning::QTable& table, learning::
     r.x = c.x(), r.y = c.y();
     r.starts = o.starts_per_block;
     r.visited = table.StateVisits(r.block) > 0;
-    r.angle_rad = GreedyAngleAtCentre(table, grid, aim, r.block);
+    r.angle_rad = GreedyAngleAtCentre(table, grid, actions, r.block);
     for (int t = 0; t < o.starts_per_block; ++t) {
       const Chain& l = learned[bi * o.starts_per_block + t];
       const Chain& h = handcoded[bi * o.starts_per_block + t];

@@ -68,7 +68,7 @@ struct FieldReport {
 std::vector<int> RegionBlocks(const learning::FieldGrid& grid, const std::array<double, 4>& region);
 
 // the greedy policy `table` on the mdp's grid against the context's goalie
-FieldReport RunFieldEval(KickMdp& mdp, const learning::QTable& table, learning::AimFrame aim,
+FieldReport RunFieldEval(KickMdp& mdp, const learning::QTable& table, const learning::KickActions& actions,
                          const FieldEvalOptions& options);
 
 // the report's configuration additions: the policy and the protocol's counts

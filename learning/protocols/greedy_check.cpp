@@ -6,7 +6,7 @@
 namespace protocols {
 
 std::vector<GreedyCheck> CheckGreedy(KickMdp& mdp, const learning::QTable& table,
-                                     learning::AimFrame aim, const std::vector<int>& blocks,
+                                     const learning::KickActions& actions, const std::vector<int>& blocks,
                                      int kicks, std::uint64_t seed, int jobs) {
   std::vector<MdpKick> batch;
   for (std::size_t i = 0; i < blocks.size(); ++i) {
@@ -14,7 +14,7 @@ std::vector<GreedyCheck> CheckGreedy(KickMdp& mdp, const learning::QTable& table
     for (int k = 0; k < kicks; ++k) {
       core::Rng rng = core::GreedyCheckRng(seed, i, k);
       const auto ball = mdp.StartIn(blocks[i], rng);
-      const double angle = learning::KickAngle(aim, action, ball.x(), ball.y());
+      const double angle = actions.Angle(action, ball.x(), ball.y());
       batch.push_back({ball.x(), ball.y(), angle, rng.NextU64()});
     }
   }

@@ -19,7 +19,7 @@ struct GreedyCheck {
 };
 
 std::vector<GreedyCheck> CheckGreedy(KickMdp& mdp, const learning::QTable& table,
-                                     learning::AimFrame aim, const std::vector<int>& blocks,
+                                     const learning::KickActions& actions, const std::vector<int>& blocks,
                                      int kicks, std::uint64_t seed, int jobs);
 // [{"block", "x", "y", "kicks", "success_rate"}], as policy files store it
 nlohmann::json GreedyChecksJson(const std::vector<GreedyCheck>& checks);

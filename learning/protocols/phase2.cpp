@@ -6,6 +6,7 @@
 
 #include "core/progress.h"
 #include "learning/kick_actions.h"
+#include "learning/protocols/chains.h"
 #include "learning/protocols/policy_file.h"
 #include "learning/protocols/table3_points.h"
 #include "learning/protocols/table_header.h"
@@ -29,11 +30,12 @@ nlohmann::json Phase2Config(const Phase2Options& o, const KickMdp& mdp) {
   if (cfg.start_order == learning::QLearnerConfig::StartOrder::kOutward)
     config["start_order"] = "outward";
   if (cfg.aim != learning::AimFrame::kField) config["aim"] = learning::AimFrameName(cfg.aim);
+  if (cfg.gap_action) config["gap_action"] = true;
   config["initial_q"] = cfg.initial_q;
   config["start_mouth_q"] = cfg.start_mouth_q;
   config["batch_size"] = cfg.batch_size;
   config["max_kicks_per_episode"] = cfg.max_kicks_per_episode;
-  config["actions"] = learning::kNumActions;
+  config["actions"] = learning::kNumActions + (cfg.gap_action ? 1 : 0);
   config["grid"] = {mdp.Grid().Columns(), mdp.Grid().Rows()};
   config["eval_kicks"] = o.eval_kicks;
   return config;
@@ -46,8 +48,11 @@ Phase2Result RunPhase2(KickMdp& mdp, const Phase2Options& options) {
   const std::vector<int> blocks = ParseBlocks(o.blocks, mdp.Grid(), "blocks");
   const nlohmann::json config = Phase2Config(o, mdp);
   sim::KickContext& ctx = mdp.Context();
-  learning::QLearner learner = o.resume ? ReadLearnerCheckpoint(o.checkpoint, config, o.seed)
-                                        : learning::QLearner(o.learner, mdp.Grid(), blocks, o.seed);
+  // the gap kick aims beside the goalie trained against
+  learning::GoalieYFn goalie_y = StrikersGoalieY(ctx);
+  learning::QLearner learner =
+      o.resume ? ReadLearnerCheckpoint(o.checkpoint, config, o.seed, std::move(goalie_y))
+               : learning::QLearner(o.learner, mdp.Grid(), blocks, o.seed, std::move(goalie_y));
   const core::Progress progress(o.progress);
   const std::int64_t at_start = learner.EpisodesCompleted();
   std::int64_t next_checkpoint =
@@ -79,7 +84,7 @@ Phase2Result RunPhase2(KickMdp& mdp, const Phase2Options& options) {
   const std::size_t checks = std::min<std::size_t>(blocks.size(), 64);
   for (std::size_t i = 0; i < checks; ++i) check_blocks.push_back(blocks[i * blocks.size() / checks]);
   std::vector<GreedyCheck> evaluated =
-      CheckGreedy(mdp, learner.Table(), o.learner.aim, check_blocks, o.eval_kicks, o.seed, o.jobs);
+      CheckGreedy(mdp, learner.Table(), learner.Actions(), check_blocks, o.eval_kicks, o.seed, o.jobs);
   return Phase2Result{std::move(learner), blocks, std::move(evaluated), config};
 }
 

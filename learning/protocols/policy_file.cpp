@@ -7,10 +7,10 @@
 namespace protocols {
 
 double GreedyAngleAtCentre(const learning::QTable& table, const learning::FieldGrid& grid,
-                           learning::AimFrame aim, int block) {
+                           const learning::KickActions& actions, int block) {
   const int action = table.StateVisits(block) > 0 ? table.GreedyAction(block) : learning::kStraightAction;
   const auto c = grid.Centre(block);
-  return learning::KickAngle(aim, action, c.x(), c.y());
+  return actions.Angle(action, c.x(), c.y());
 }
 
 void WritePolicy(const std::string& path, const learning::QLearner& learner,
@@ -25,7 +25,7 @@ void WritePolicy(const std::string& path, const learning::QLearner& learner,
     const int a = q.GreedyAction(b);
     const auto c = grid.Centre(b);
     greedy.push_back({{"block", b}, {"x", c.x()}, {"y", c.y()}, {"action", a},
-                      {"angle_rad", GreedyAngleAtCentre(q, grid, learner.Config().aim, b)},
+                      {"angle_rad", GreedyAngleAtCentre(q, grid, learner.Actions(), b)},
                       {"q", q.Value(b, a)},
                       {"visits", q.StateVisits(b)}});
   }
@@ -51,6 +51,17 @@ learning::AimFrame AimOfConfig(const std::string& path, const nlohmann::json& co
   return learning::AimFrame::kGoal;
 }
 
+bool GapActionOfConfig(const std::string& path, const nlohmann::json& config) {
+  learning::StrictObject c(config, path, "created_by.config");
+  if (!c.Has("gap_action")) return false;
+  if (!c.Bool("gap_action")) c.Fail("gap_action", "expected true or no field (no gap kick action)");
+  return true;
+}
+
+int ActionCountOfConfig(const std::string& path, const nlohmann::json& config) {
+  return learning::kNumActions + (GapActionOfConfig(path, config) ? 1 : 0);
+}
+
 learning::FieldGrid GridOfConfig(const std::string& path, const nlohmann::json& config) {
   learning::StrictObject c(config, path, "created_by.config");
   const nlohmann::json& grid = c.Any("grid");
@@ -66,9 +77,10 @@ learning::FieldGrid GridOfConfig(const std::string& path, const nlohmann::json& 
 }
 
 Policy ReadPolicy(const std::string& path) {
-  const learning::FieldGrid grid = GridOfConfig(path, learning::ReadTable(path, learning::TableKind::kPolicy).header.config);
+  const nlohmann::json header_config = learning::ReadTable(path, learning::TableKind::kPolicy).header.config;
+  const learning::FieldGrid grid = GridOfConfig(path, header_config);
   learning::QTableFile f =
-      learning::ReadQTableFile(path, grid.NumStates(), learning::kNumActions);
+      learning::ReadQTableFile(path, grid.NumStates(), ActionCountOfConfig(path, header_config));
   Policy p;
   p.grid = grid;
   p.header = f.header;
@@ -95,6 +107,7 @@ Policy ReadPolicy(const std::string& path) {
   learning::StrictObject config(p.header.config, path, "created_by.config");
   p.goalie = config.String("goalie");
   p.aim = AimOfConfig(path, p.header.config);
+  p.gap_action = GapActionOfConfig(path, p.header.config);
   return p;
 }
 
@@ -137,7 +150,7 @@ int IntField(learning::StrictObject& o, std::string_view key, std::int64_t lo, s
 }  // namespace
 
 learning::QLearner ReadLearnerCheckpoint(const std::string& path, const nlohmann::json& config,
-                                         std::uint64_t seed) {
+                                         std::uint64_t seed, learning::GoalieYFn goalie_y) {
   // a resumed run must be the run that made the checkpoint: its seed and every setting, the
   // episode count and grid included (its table would match no fresh run otherwise); compared
   // before the sidecar is read, whose size follows from the grid
@@ -162,7 +175,7 @@ learning::QLearner ReadLearnerCheckpoint(const std::string& path, const nlohmann
                                    "settings to resume");
   }
   const learning::FieldGrid grid = GridOfConfig(path, config);
-  c = learning::ReadCheckpoint(path, grid.NumStates(), learning::kNumActions);
+  c = learning::ReadCheckpoint(path, grid.NumStates(), ActionCountOfConfig(path, config));
   if (!c.table)
     throw core::InputError(path + ": field payload.q_table: expected the Q-table sidecar");
   learning::QLearnerState s = ReadLearnerState(path, config, c.payload);
@@ -171,7 +184,7 @@ learning::QLearner ReadLearnerCheckpoint(const std::string& path, const nlohmann
   s.q = c.table->Values();
   s.visits = c.table->VisitCounts();
   try {
-    return learning::QLearner::FromState(s);
+    return learning::QLearner::FromState(s, std::move(goalie_y));
   } catch (const core::InputError& e) {
     throw core::InputError(path + ": payload: " + e.what());
   }
@@ -196,6 +209,7 @@ learning::QLearnerState ReadLearnerState(const std::string& path, const nlohmann
     s.config.sweep_episodes = cfg.Integer("episodes", 1, std::int64_t{1} << 40);
   }
   s.config.aim = AimOfConfig(path, config);  // absent: the paper's field frame (phase2.cpp)
+  s.config.gap_action = GapActionOfConfig(path, config);  // absent: no gap kick action
   s.config.initial_q = cfg.Number("initial_q");
   s.config.start_mouth_q = cfg.Number("start_mouth_q");
   s.config.batch_size = IntField(cfg, "batch_size", 1, 4096);
@@ -224,6 +238,7 @@ learning::QLearnerState ReadLearnerState(const std::string& path, const nlohmann
     if (g != 0 && g != 1) p.Fail("recent_goals", "expected entries 0 or 1");
     s.recent_goals.push_back(static_cast<std::uint8_t>(g));
   }
+  const int num_actions = ActionCountOfConfig(path, config);
   for (learning::StrictObject& j : p.Objects("slots")) {
     learning::QLearnerSlot sl;
     sl.active = j.Bool("active");
@@ -233,7 +248,7 @@ learning::QLearnerState ReadLearnerState(const std::string& path, const nlohmann
     sl.state = IntField(j, "state", -1, grid.NumStates() - 1);
     sl.ball_x = j.Number("ball_x");
     sl.ball_y = j.Number("ball_y");
-    sl.pending_action = IntField(j, "pending_action", -1, learning::kNumActions - 1);
+    sl.pending_action = IntField(j, "pending_action", -1, num_actions - 1);
     const nlohmann::json& rng = j.Any("rng");  // four unsigned 64-bit words
     if (!rng.is_array() || rng.size() != 4)
       j.Fail("rng", "expected 4 generator state words");

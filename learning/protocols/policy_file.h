@@ -18,6 +18,7 @@ struct Policy {
   std::vector<int> start_blocks;
   learning::QTable table;
   learning::AimFrame aim = learning::AimFrame::kField;  // created_by.config.aim (absent: field)
+  bool gap_action = false;  // created_by.config.gap_action (absent: false); table has one more action
   nlohmann::json payload;
 };
 
@@ -29,11 +30,14 @@ learning::FieldGrid GridOfConfig(const std::string& path, const nlohmann::json& 
 // a phase-2 table's aim frame: created_by.config.aim = "goal", or the field frame when absent;
 // InputError naming `path` and the field for any other value
 learning::AimFrame AimOfConfig(const std::string& path, const nlohmann::json& config);
+// a phase-2 table's created_by.config.gap_action (absent: false), and its number of actions
+bool GapActionOfConfig(const std::string& path, const nlohmann::json& config);
+int ActionCountOfConfig(const std::string& path, const nlohmann::json& config);
 
 // a block's arrow: the direction of its greedy action (the straight kick if never visited) from the
 // block centre, as the policy file records it and the maps draw it
 double GreedyAngleAtCentre(const learning::QTable& table, const learning::FieldGrid& grid,
-                           learning::AimFrame aim, int block);
+                           const learning::KickActions& actions, int block);
 
 void WritePolicy(const std::string& path, const learning::QLearner& learner,
                  const std::vector<int>& start_blocks, const Stand& stand,
@@ -43,9 +47,9 @@ Policy ReadPolicy(const std::string& path);
 void WriteLearnerCheckpoint(const std::string& path, const learning::QLearner& learner,
                             const learning::TableHeader& header);
 // the checkpoint's seed must be `seed` and its config must equal `config` (the episode count
-// included); the message names both values of each field that differs
+// included); the message names both values of each field that differs. goalie_y: as for QLearner
 learning::QLearner ReadLearnerCheckpoint(const std::string& path, const nlohmann::json& config,
-                                         std::uint64_t seed);
+                                         std::uint64_t seed, learning::GoalieYFn goalie_y = {});
 // the learner settings in `config` and the state in a checkpoint's `payload`, read strictly (every
 // field present, integers without fraction and in range, no unknown field); the Q-table is not
 // filled in. InputError naming `path` and the field.

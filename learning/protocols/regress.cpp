@@ -6,6 +6,7 @@
 #include "core/error.h"
 #include "core/seed_streams.h"
 #include "learning/field_grid.h"
+#include "learning/protocols/chains.h"
 #include "learning/protocols/greedy_check.h"
 #include "learning/protocols/phase1.h"
 #include "learning/protocols/policy_file.h"
@@ -69,7 +70,7 @@ void RegressPolicy(const RegressOptions& o, RegressedTable& r) {
   // an empty list would pass having checked nothing
   if (blocks.empty()) p.Fail("evaluated", "expected at least one evaluated block, got none");
   KickMdp mdp(ctx, policy.stand, grid);
-  const std::vector<GreedyCheck> now = CheckGreedy(mdp, policy.table, policy.aim, blocks,
+  const std::vector<GreedyCheck> now = CheckGreedy(mdp, policy.table, ActionsFor(policy.aim, policy.gap_action, ctx), blocks,
                                                    o.kicks > 0 ? o.kicks : kicks, policy.header.seed,
                                                    o.jobs);
   for (std::size_t i = 0; i < blocks.size(); ++i) {

@@ -57,7 +57,7 @@ std::vector<TablePoint> SelectTable3Points(const std::string& spec, const learni
   return points;
 }
 
-Table3Report RunTable3(KickMdp& mdp, const learning::QTable& table, learning::AimFrame aim,
+Table3Report RunTable3(KickMdp& mdp, const learning::QTable& table, const learning::KickActions& actions,
                        const Table3Options& o) {
   // the points' blocks and starts are the paper's 60 x 30 blocks; the policy looks the ball up in
   // its own grid (the mdp's), so a finer policy is measured from the same starts
@@ -85,7 +85,7 @@ Table3Report RunTable3(KickMdp& mdp, const learning::QTable& table, learning::Ai
       starts.push_back(ChainFrom(ball));
     }
     std::vector<Chain> learned = starts, handcoded = starts;
-    const AimFn learned_aim = GreedyAim(grid, table, aim);
+    const AimFn learned_aim = GreedyAim(grid, table, actions);
     const std::uint64_t chain_seed = GridSeed(o.seed + 2, pi, 0, 0);
     RunChains(mdp, learned, learned_aim, o.max_kicks, chain_seed, o.jobs);
     // the first chains again, for whoever shows them (RunChains's seeds: the same kicks)

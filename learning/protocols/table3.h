@@ -63,7 +63,7 @@ std::vector<TablePoint> SelectTable3Points(const std::string& spec, const learni
                                           const std::string& what);
 
 // the greedy policy `table` from the mdp's stand against the context's goalie
-Table3Report RunTable3(KickMdp& mdp, const learning::QTable& table, learning::AimFrame aim,
+Table3Report RunTable3(KickMdp& mdp, const learning::QTable& table, const learning::KickActions& actions,
                        const Table3Options& options);
 
 // the report table's configuration: the kick context's (table_header.h ContextConfig), the

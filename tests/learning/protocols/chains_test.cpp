@@ -2,9 +2,13 @@
 // ball, with its aim and seed, and the chain ends on a goal, a failure or its last kick.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <utility>
+
 #include "learning/baseline.h"
 #include "learning/field_grid.h"
 #include "learning/protocols/chains.h"
+#include "sim/goalie.h"
 #include "sim/specs.h"
 
 namespace {
@@ -35,6 +39,27 @@ void Replay(FakeKicks& fake, int max_kicks) {
 TEST(HandCodedChain, AimsAtTheGoalLineSimScoresOn) {
   EXPECT_EQ(learning::BaselineConfig{}.goal_x, sim::FieldSpec{}.HalfLength());
   EXPECT_EQ(learning::FieldGrid{}.Length(), sim::FieldSpec{}.length_m);
+}
+
+// the striker's goalie: the diving goalie's positioning point, the standing goalie's goal centre;
+// a table whose greedy action is the gap kick then aims as the hand-coded kick does
+TEST(GreedyAim, TheGapActionAimsAsTheHandCodedKick) {
+  const sim::GoalieSpec spec;
+  const learning::GoalieYFn diving = protocols::StrikersGoalieY(sim::GoalieMode::kDiving, spec, 15.0);
+  const learning::GoalieYFn standing = protocols::StrikersGoalieY(sim::GoalieMode::kStanding, spec, 15.0);
+  EXPECT_EQ(diving(12.0, 2.0), sim::Goalie::PositionFor({12.0, 2.0}, 15.0, spec.distance_from_line_m, nullptr).y());
+  EXPECT_GT(diving(12.0, 2.0), 0.0);
+  EXPECT_EQ(standing(12.0, 2.0), 0.0);
+  const learning::FieldGrid grid;
+  learning::QTable table(grid.NumStates(), learning::kNumActions + 1, 0.0);
+  const int block = grid.BlockOf(12.1, 1.9);
+  table.SetValue(block, learning::kGapAction, 1.0);
+  const protocols::AimFn aim =
+      protocols::GreedyAim(grid, table, learning::KickActions(learning::AimFrame::kGoal, diving));
+  for (const auto& [x, y] : {std::pair{12.1, 1.9}, std::pair{12.4, 1.4}})
+    EXPECT_EQ(aim(x, y), learning::HandCodedKick(x, y, diving(x, y)).angle);
+  // another block of the same table: its greedy straight kick, at the goal centre in the goal frame
+  EXPECT_DOUBLE_EQ(aim(8.0, 1.0), std::atan2(-1.0, 7.0));
 }
 
 TEST(ReplayChain, EachKickStartsWhereTheLastLeftTheBall) {

@@ -67,7 +67,7 @@ TEST(FieldEvalTest, SmallRunIsConsistentDeterministicAndReadsBack) {
   o.chains_to_draw = 1;
   o.seed = 3;
   o.jobs = 1;
-  const FieldReport one = RunFieldEval(mdp, table, learning::AimFrame::kField, o);
+  const FieldReport one = RunFieldEval(mdp, table, learning::KickActions(learning::AimFrame::kField), o);
   ASSERT_EQ(one.blocks.size(), 2u);
   for (const FieldBlockResult& b : one.blocks) {
     EXPECT_EQ(b.starts, 2);
@@ -84,7 +84,7 @@ TEST(FieldEvalTest, SmallRunIsConsistentDeterministicAndReadsBack) {
   EXPECT_EQ(all.starts, 4);
   o.jobs = 2;
   const nlohmann::json payload = FieldEvalPayload(one);
-  EXPECT_EQ(FieldEvalPayload(RunFieldEval(mdp, table, learning::AimFrame::kField, o)), payload);
+  EXPECT_EQ(FieldEvalPayload(RunFieldEval(mdp, table, learning::KickActions(learning::AimFrame::kField), o)), payload);
   EXPECT_EQ(payload.at("summary").at("starts"), 4);
   const nlohmann::json& summary = payload.at("summary");
   for (const char* k : {"learned_goal_rate", "handcoded_goal_rate"}) {

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/error.h"
+#include "learning/protocols/chains.h"
 #include "learning/protocols/policy_file.h"
 #include "learning/protocols/stand.h"
 #include "tests/learning/protocols/protocols_fixture.h"
@@ -116,6 +117,51 @@ TEST(Phase2Test, TheGoalFrameIsRecordedReadBackAndPartOfTheRun) {
     FAIL();
   } catch (const core::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("p.json: field created_by.config.aim: expected \"goal\""),
+              std::string::npos) << e.what();
+  }
+}
+
+TEST(Phase2Test, TheGapActionIsRecordedReadBackAndPartOfTheRun) {
+  KickMdp mdp(testing::CachedContext(), Stand{});
+  Phase2Options o = SmallRun("12,2");
+  o.learner.aim = learning::AimFrame::kGoal;
+  o.learner.gap_action = true;
+  const std::string dir = testing::TempDir("phase2_gap");
+  o.checkpoint = dir + "/p.json.checkpoint.json";
+  o.checkpoint_every = 2;
+  const Phase2Result r = RunPhase2(mdp, o);
+  EXPECT_EQ(r.config.at("gap_action"), true);
+  EXPECT_EQ(r.config.at("actions"), learning::kNumActions + 1);
+  EXPECT_EQ(r.learner.Table().NumActions(), learning::kNumActions + 1);
+  WritePhase2Policy(dir + "/p.json", r, mdp, o.seed, "test");
+  const Policy back = ReadPolicy(dir + "/p.json");
+  EXPECT_TRUE(back.gap_action);
+  EXPECT_EQ(back.table.Values(), r.learner.Table().Values());
+  const learning::KickActions actions = ActionsFor(back.aim, back.gap_action, mdp.Context());
+  for (const auto& g : back.payload.at("greedy"))
+    EXPECT_EQ(g.at("angle_rad").get<double>(), actions.Angle(g.at("action"), g.at("x"), g.at("y")));
+  // resumed with the gap kick: the same table; without it: refused, naming the field
+  o.resume = true;
+  EXPECT_EQ(RunPhase2(mdp, o).learner.Table().Values(), r.learner.Table().Values());
+  o.learner.gap_action = false;
+  try {
+    RunPhase2(mdp, o);
+    FAIL();
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("gap_action: checkpoint true, this run (none)"), std::string::npos)
+        << e.what();
+  }
+  EXPECT_FALSE(Phase2Config(Phase2Options{}, mdp).contains("gap_action"));
+  EXPECT_EQ(Phase2Config(Phase2Options{}, mdp).at("actions"), learning::kNumActions);
+  nlohmann::json config = r.config;
+  config["gap_action"] = "yes";
+  EXPECT_THROW(GapActionOfConfig("p.json", config), core::InputError);
+  config["gap_action"] = false;
+  try {
+    GapActionOfConfig("p.json", config);
+    FAIL();
+  } catch (const core::InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("p.json: field created_by.config.gap_action: expected true"),
               std::string::npos) << e.what();
   }
 }

@@ -30,7 +30,7 @@ TEST(Table3Test, OnePointOfTheGoldenPolicy) {
     EXPECT_TRUE(std::isfinite(aim(x, y)));
     EXPECT_NE(seed_of_kick(0), seed_of_kick(1));
   };
-  const Table3Report r = RunTable3(mdp, policy.table, policy.aim, o);
+  const Table3Report r = RunTable3(mdp, policy.table, learning::KickActions(policy.aim), o);
   EXPECT_EQ(shown, 1);
   EXPECT_EQ(r.goalie, "standing");
   ASSERT_EQ(r.entries.size(), 1u);
@@ -59,7 +59,7 @@ TEST(Table3Test, OnePointOfTheGoldenPolicy) {
   // the same seeds give the same struct for another job count
   o.jobs = 1;
   o.show_chain = nullptr;
-  const Table3Report again = RunTable3(mdp, policy.table, policy.aim, o);
+  const Table3Report again = RunTable3(mdp, policy.table, learning::KickActions(policy.aim), o);
   EXPECT_EQ(Table3Payload(again), payload);
 }
 
