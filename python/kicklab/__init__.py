@@ -79,6 +79,12 @@ def _choice(name: str, value: Any, choices: Sequence[str]) -> str:
     return value
 
 
+def _flag(name: str, value: Any) -> bool:
+    if not isinstance(value, (bool, np.bool_)):
+        raise ValueError(f"{name}: expected True or False, got {value!r}")
+    return bool(value)
+
+
 def _skill(value: Any) -> str:
     if isinstance(value, os.PathLike):
         value = os.fspath(value)
@@ -264,7 +270,8 @@ def phase1(skill: str | os.PathLike[str] = "ut", iterations: int = 40, kicks: in
 @dataclass(frozen=True)
 class TrainResult:
     """Phase 2 (tabular Q-learning of the kick angle): the Q-table over the 60 x 30 grid's blocks
-    plus the goal and fail states, (1802, 361); the run's counts; the greedy checks per start
+    plus the goal and fail states, (1802, 361), or (1802, 362) with ``gap_action`` (column 361,
+    ``NUM_ACTIONS``, the gap kick); the run's counts; the greedy checks per start
     block (what ``kicklab regress`` repeats) and the config the policy file records."""
 
     q_values: np.ndarray
@@ -281,25 +288,30 @@ class TrainResult:
     def greedy_angle(self, x: float, y: float) -> float:
         """The learned greedy kick angle (rad, from +x) for a ball at (x, y), ties broken as the
         C++ learner breaks them (the action nearest angle 0), measured in the run's ``aim``
-        frame (``config["aim"]``, absent for the paper's field frame)."""
+        frame (``config["aim"]``, absent for the paper's field frame); the gap kick, if that is
+        the greedy action, aimed from (x, y) beside the run's goalie."""
         b = _core.block_of(_number("x", x), _number("y", y))
         if b < 0:
             raise ValueError(f"x, y: ({x}, {y}) is off the field")
-        return _core.kick_angle(self.config.get("aim", "field"),
-                                _core.greedy_action(self.q_values[b]), x, y)
+        action = _core.greedy_action(self.q_values[b])
+        if action == NUM_ACTIONS:
+            return _core.gap_kick_angle(self.config["goalie"], x, y)
+        return _core.kick_angle(self.config.get("aim", "field"), action, x, y)
 
 
 def train(stand: Optional[str | os.PathLike[str]] = None, skill: str = "ut",
           radius: float = 0.202, offset: float = 0.053, goalie: str = "diving",
           blocks: str = "table3", episodes: int = 2000, epsilon: float = 0.1,
           gamma: float = 0.9, alpha: float | str = 1.0, initial_q: float = 0.0,
-          start_mouth_q: float = 0.0, aim: str = "field", max_kicks: int = 10,
-          batch_size: int = 16, seed: int = 1, jobs: int = 0, cached_wind_up: bool = True,
+          start_mouth_q: float = 0.0, aim: str = "field", gap_action: bool = False,
+          max_kicks: int = 10, batch_size: int = 16, seed: int = 1, jobs: int = 0,
+          cached_wind_up: bool = True,
           eval_kicks: int = 20, out: Optional[str | os.PathLike[str]] = None) -> TrainResult:
     """Phase 2 as ``kicklab phase2``: Q-learning from the start ``blocks`` (table3, half, all or
     "X,Y;X,Y") against ``goalie``, from the stand of a phase-1 table (``stand``) or the given
     skill, radius and offset. ``alpha="visits"`` is the running mean 1/n(s,a). ``aim="goal"``
-    measures the kick angles from the ball's bearing to the goal centre (``--aim goal``).
+    measures the kick angles from the ball's bearing to the goal centre (``--aim goal``);
+    ``gap_action=True`` adds the hand-coded gap kick as action ``NUM_ACTIONS`` (``--gap-action``).
     ``out``: also write the policy table (with its Q-table sidecar), which ``evaluate`` reads."""
     if stand is not None:
         t = read_table(stand, "phase1")
@@ -315,6 +327,7 @@ def train(stand: Optional[str | os.PathLike[str]] = None, skill: str = "ut",
                      _integer("episodes", episodes, 1, 2**40), _number("epsilon", epsilon),
                      _number("gamma", gamma), a, by_visits, _number("initial_q", initial_q),
                      _number("start_mouth_q", start_mouth_q), _choice("aim", aim, AIMS),
+                     _flag("gap_action", gap_action),
                      _integer("max_kicks", max_kicks, 1, 100),
                      _integer("batch_size", batch_size, 1, 4096),
                      _integer("seed", seed, 0, _SEED_MAX), _integer("jobs", jobs, 0, 1024),

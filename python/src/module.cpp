@@ -21,6 +21,7 @@
 #include "learning/reward.h"
 #include "core/rng.h"
 #include "core/seed_streams.h"
+#include "learning/protocols/chains.h"
 #include "learning/protocols/greedy_check.h"
 #include "learning/protocols/kick_mdp.h"
 #include "learning/protocols/phase1.h"
@@ -37,6 +38,7 @@
 #include "sim/input_bounds.h"
 #include "sim/kick_context.h"
 #include "sim/kick_stats.h"
+#include "sim/specs.h"
 #include "render/kick_scenes.h"
 
 namespace py = pybind11;
@@ -392,8 +394,9 @@ py::dict Phase1(const std::string& skill, int iterations, int kicks, int final_k
 py::dict Phase2(const std::string& skill, double radius, double offset, const std::string& goalie,
                 const std::string& blocks, std::int64_t episodes, double epsilon, double gamma,
                 double alpha, bool alpha_by_visits, double initial_q, double start_mouth_q,
-                const std::string& aim, int max_kicks, int batch_size, std::uint64_t seed, int jobs,
-                bool cached_wind_up, int eval_kicks, const std::string& out) {
+                const std::string& aim, bool gap_action, int max_kicks, int batch_size,
+                std::uint64_t seed, int jobs, bool cached_wind_up, int eval_kicks,
+                const std::string& out) {
   CheckJobs(jobs);
   if (episodes < 1) throw core::InputError("episodes: expected >= 1, got " + std::to_string(episodes));
   protocols::Phase2Options o;
@@ -406,6 +409,7 @@ py::dict Phase2(const std::string& skill, double radius, double offset, const st
   o.learner.initial_q = initial_q;
   o.learner.start_mouth_q = start_mouth_q;
   o.learner.aim = learning::ParseAimFrame("aim", aim);
+  o.learner.gap_action = gap_action;
   o.learner.max_kicks_per_episode = max_kicks;
   o.learner.batch_size = batch_size;
   o.seed = seed;
@@ -455,7 +459,8 @@ py::dict Evaluate(const std::string& policy_path, const std::string& goalie,
   o.angle_bound_kicks = angle_bound_kicks;
   o.seed = seed;
   o.jobs = jobs;
-  const protocols::Table3Report report = protocols::RunTable3(mdp, policy.table, policy.aim, o);
+  const protocols::Table3Report report = protocols::RunTable3(
+      mdp, policy.table, protocols::ActionsFor(policy.aim, policy.gap_action, ctx), o);
   const nlohmann::json payload = protocols::Table3Payload(report);
   const std::string md = protocols::Table3Markdown(report, kPythonCommand);
   if (!out.empty()) {
@@ -595,6 +600,14 @@ PYBIND11_MODULE(_core, m) {
                              ", got " + std::to_string(a));
     return learning::KickAngle(frame, a, x, y);
   }, py::arg("aim"), py::arg("action"), py::arg("x"), py::arg("y"));
+  // the gap kick's direction (action NUM_ACTIONS of a gap table) for a ball at (x, y) against `goalie`
+  m.def("gap_kick_angle", [](const std::string& goalie, double x, double y) {
+    const learning::KickActions actions(
+        learning::AimFrame::kField,
+        protocols::StrikersGoalieY(sim::ParseGoalieMode(goalie, "goalie"), sim::GoalieSpec{},
+                                   sim::FieldSpec{}.HalfLength()));
+    return actions.Angle(learning::kGapAction, x, y);
+  }, py::arg("goalie"), py::arg("x"), py::arg("y"));
   m.def("kick", &Kick, py::arg("skill"), py::arg("radius"), py::arg("offset"), py::arg("angle"),
         py::arg("ball_x"), py::arg("ball_y"), py::arg("goalie"), py::arg("trials"), py::arg("seed"),
         py::arg("jobs"), py::arg("noise"), py::arg("cached_wind_up"), py::arg("trajectories"));
@@ -623,7 +636,8 @@ PYBIND11_MODULE(_core, m) {
   m.def("phase2", &Phase2, py::arg("skill"), py::arg("radius"), py::arg("offset"),
         py::arg("goalie"), py::arg("blocks"), py::arg("episodes"), py::arg("epsilon"),
         py::arg("gamma"), py::arg("alpha"), py::arg("alpha_by_visits"), py::arg("initial_q"),
-        py::arg("start_mouth_q"), py::arg("aim"), py::arg("max_kicks"), py::arg("batch_size"),
+        py::arg("start_mouth_q"), py::arg("aim"), py::arg("gap_action"), py::arg("max_kicks"),
+        py::arg("batch_size"),
         py::arg("seed"), py::arg("jobs"), py::arg("cached_wind_up"), py::arg("eval_kicks"),
         py::arg("out"));
   m.def("evaluate", &Evaluate, py::arg("policy"), py::arg("goalie"), py::arg("points"),
@@ -632,12 +646,15 @@ PYBIND11_MODULE(_core, m) {
         py::arg("out"));
   m.def("data_path", &core::DataPath, py::arg("relative"));
   m.def("load_robot", &LoadRobot, py::arg("path"));
-  // QTable::GreedyAction over one state's Q values (ties: the action nearest angle 0, then lower)
+  // QTable::GreedyAction over one state's Q values (ties: the action nearest angle 0, then lower),
+  // the angles' or the angles' and the gap kick's
   m.def("greedy_action", [](const std::vector<double>& q) {
-    if (q.size() != static_cast<std::size_t>(learning::kNumActions))
-      throw core::InputError("q_values: expected " + std::to_string(learning::kNumActions) +
+    if (q.size() != static_cast<std::size_t>(learning::kNumActions) &&
+        q.size() != static_cast<std::size_t>(learning::kNumActions + 1))
+      throw core::InputError("q_values: expected " + std::to_string(learning::kNumActions) + " or " +
+                             std::to_string(learning::kNumActions + 1) +
                              " values of one state, got " + std::to_string(q.size()));
-    return learning::QTable::FromData(1, learning::kNumActions, q,
+    return learning::QTable::FromData(1, static_cast<int>(q.size()), q,
                                       std::vector<std::uint32_t>(q.size(), 0))
         .GreedyAction(0);
   }, py::arg("q"));

@@ -2,6 +2,7 @@
 same tables the CLI writes for the same settings."""
 from __future__ import annotations
 
+import dataclasses
 import subprocess
 
 import numpy as np
@@ -58,6 +59,30 @@ def test_train_in_the_goal_frame_as_the_cli(tmp_path, cli, golden):
     ref = kicklab.read_table(tmp_path / "cli.json")
     np.testing.assert_array_equal(r.q_values, ref.q_values)
     assert ref.config["aim"] == "goal"
+
+
+def test_train_with_the_gap_action_as_the_cli(tmp_path, cli, golden):
+    stand = golden / "kick_stand.json"
+    r = kicklab.train(stand=stand, blocks="12,2", episodes=8, seed=3, jobs=2, aim="goal",
+                      gap_action=True, out=tmp_path / "py.json")
+    assert r.config["gap_action"] is True and r.config["actions"] == kicklab.NUM_ACTIONS + 1
+    assert r.q_values.shape == (1802, kicklab.NUM_ACTIONS + 1)
+    run(cli, "phase2", "--stand", stand, "--blocks", "12,2", "--episodes", 8, "--seed", 3,
+        "--aim", "goal", "--gap-action", "--jobs", 1, "--quiet", "--out", tmp_path / "cli.json")
+    np.testing.assert_array_equal(r.q_values, kicklab.read_table(tmp_path / "cli.json").q_values)
+    # where the gap kick is greedy, the ball is kicked at the middle of the larger gap beside the
+    # goalie: against the standing one (at y = 0) the gap at +y, centred at y = 0.575
+    q = r.q_values.copy()
+    q[kicklab._core.block_of(12.1, 1.9), kicklab.NUM_ACTIONS] = 1e3
+    gap = dataclasses.replace(r, q_values=q)
+    assert gap.greedy_angle(12.1, 1.9) == kicklab._core.gap_kick_angle("diving", 12.1, 1.9)
+    assert kicklab._core.gap_kick_angle("standing", 12.0, 2.0) == pytest.approx(
+        np.arctan2(0.575 - 2.0, 3.0), abs=1e-12)
+    report = kicklab.evaluate(tmp_path / "py.json", points="12,2", set_kicks=1, test_kicks=2,
+                              max_kicks=2, seed=1, jobs=2)
+    assert len(report.points) == 1
+    with pytest.raises(ValueError, match="gap_action: expected True or False"):
+        kicklab.train(stand=stand, blocks="12,2", episodes=1, gap_action="yes")
 
 
 def test_evaluate_table3_point(golden, tmp_path):
