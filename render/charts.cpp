@@ -303,7 +303,8 @@ Image RenderFieldMap(const std::vector<FieldMapBlock>& blocks, const std::vector
         const Vector2d d(std::cos(b.angle_rad), std::sin(b.angle_rad)), n(-d.y(), d.x());
         const Vector2d c((b.x_min + b.x_max) / 2, (b.y_min + b.y_max) / 2);
         const Vector2d tail = c - d * (len / 2), tip = c + d * (len / 2);
-        const Vector4f ink{0.05f, 0.55f, 0.95f, 0.95f};
+        const Vector4f ink = b.gap_kick ? Vector4f{0.95f, 0.25f, 0.85f, 0.95f}  // magenta
+                                        : Vector4f{0.05f, 0.55f, 0.95f, 0.95f};
         DrawLine(image, P(tail.x(), tail.y()), P(tip.x(), tip.y()), 1.2, ink);
         for (double side : {-1.0, 1.0}) {
           const Vector2d head = tip - d * (0.35 * len) + n * (side * 0.25 * len);

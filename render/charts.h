@@ -48,6 +48,7 @@ struct FieldMapBlock {
   double mean_kicks = 0;   // of the learned chains that scored, [1, max_kicks]; NaN: none scored
   double angle_rad = 0;    // the learned greedy angle
   bool learned = false;    // false: no arrow (the block was never visited in training)
+  bool gap_kick = false;   // the learned action is the gap kick: its arrow in another colour
 };
 // a ball path: the start, then where each kick left the ball
 struct FieldMapChain {

@@ -76,6 +76,7 @@ void AddPhase2Command(CLI::App& app) {
   cmd->add_option("--alpha", f->alpha, "learning rate in (0, 1], 1 = the paper's rule, or 'visits' = 1/n(s,a), the running mean (default 1)");
   cmd->add_option("--epsilon", l.epsilon, "exploration (default 0.1)");
   cmd->add_option("--gamma", l.gamma, "discount (default 0.9)");
+  cmd->add_option("--phi", l.reward.phi, "Eq. 4's phi: a goal earns 100 + phi * |ballY| (default 10, the paper's; 0: every goal earns 100, so Q is the discounted goal probability)");
   cmd->add_option("--initial-q", l.initial_q, "initial Q of block states (default 0)");
   cmd->add_option("--start-mouth-q", l.start_mouth_q, "initial Q of the start blocks' angles aimed into the goal mouth (default 0: off; e.g. 110.5, above every reward)");
   cmd->add_option("--batch", l.batch_size, "episodes in flight per round (default 16; part of the result)")->check(CLI::Range(1, 4096));

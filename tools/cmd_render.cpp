@@ -158,7 +158,7 @@ void RunField(const ChartFlags& o) {
     const learning::BlockBounds bb = r.grid.Bounds(b.block);
     const protocols::FieldRates rates = protocols::RatesOf({b});
     blocks.push_back({bb.lower.x(), bb.upper.x(), bb.lower.y(), bb.upper.y(), rates.learned_goal_rate / 100,
-                      rates.learned_mean_kicks, b.angle_rad, b.visited});
+                      rates.learned_mean_kicks, b.angle_rad, b.visited, b.gap_kick});
   }
   std::vector<render::FieldMapChain> chains;
   for (const protocols::Chain& c : r.drawn) chains.push_back({c.path, c.scored});

@@ -119,6 +119,7 @@ FieldReport RunFieldEval(KickMdp& mdp, const learning::QTable& table, const lear
     r.starts = o.starts_per_block;
     r.visited = table.StateVisits(r.block) > 0;
     r.angle_rad = GreedyAngleAtCentre(table, grid, actions, r.block);
+    r.gap_kick = r.visited && table.GreedyAction(r.block) == learning::kGapAction && actions.HasGapKick();
     for (int t = 0; t < o.starts_per_block; ++t) {
       const Chain& l = learned[bi * o.starts_per_block + t];
       const Chain& h = handcoded[bi * o.starts_per_block + t];
@@ -182,6 +183,7 @@ nlohmann::json FieldEvalPayload(const FieldReport& report) {
     j["handcoded_goals"] = b.handcoded_goals;
     j["visited"] = b.visited;
     j["learned_angle_rad"] = b.angle_rad;
+    j["learned_gap_kick"] = b.gap_kick;
     blocks.push_back(j);
   }
   nlohmann::json summary = RatesJson(RatesOf(report.blocks));
@@ -267,6 +269,7 @@ FieldReport ReadFieldReport(const std::string& path) {
     e.handcoded_goals = static_cast<int>(b.Integer("handcoded_goals", 0, e.starts));
     e.visited = b.Bool("visited");
     e.angle_rad = b.Number("learned_angle_rad");
+    e.gap_kick = b.Has("learned_gap_kick") && b.Bool("learned_gap_kick");  // absent in older reports
     // the kick total back from the mean, written with full precision
     if (e.learned_goals > 0)
       e.learned_kicks_scored = static_cast<int>(std::lround(b.Number("learned_mean_kicks") * e.learned_goals));

@@ -39,6 +39,7 @@ struct FieldBlockResult {
   int both_scored = 0, learned_kicks_both = 0, handcoded_kicks_both = 0;
   bool visited = false;   // the policy learned this block (a visit in its Q-table)
   double angle_rad = 0;   // the learned greedy angle (straight when never visited)
+  bool gap_kick = false;  // that greedy action is the gap kick (phase2 --gap-action)
 };
 
 // a block's or the summary's rates: percent, and mean kicks of the chains that scored (NaN: none),

@@ -31,6 +31,7 @@ nlohmann::json Phase2Config(const Phase2Options& o, const KickMdp& mdp) {
     config["start_order"] = "outward";
   if (cfg.aim != learning::AimFrame::kField) config["aim"] = learning::AimFrameName(cfg.aim);
   if (cfg.gap_action) config["gap_action"] = true;
+  if (cfg.reward.phi != learning::RewardSpec{}.phi) config["reward_phi"] = cfg.reward.phi;
   config["initial_q"] = cfg.initial_q;
   config["start_mouth_q"] = cfg.start_mouth_q;
   config["batch_size"] = cfg.batch_size;

@@ -210,6 +210,7 @@ learning::QLearnerState ReadLearnerState(const std::string& path, const nlohmann
   }
   s.config.aim = AimOfConfig(path, config);  // absent: the paper's field frame (phase2.cpp)
   s.config.gap_action = GapActionOfConfig(path, config);  // absent: no gap kick action
+  if (cfg.Has("reward_phi")) s.config.reward.phi = cfg.Number("reward_phi");  // absent: the paper's
   s.config.initial_q = cfg.Number("initial_q");
   s.config.start_mouth_q = cfg.Number("start_mouth_q");
   s.config.batch_size = IntField(cfg, "batch_size", 1, 4096);

@@ -304,14 +304,15 @@ def train(stand: Optional[str | os.PathLike[str]] = None, skill: str = "ut",
           blocks: str = "table3", episodes: int = 2000, epsilon: float = 0.1,
           gamma: float = 0.9, alpha: float | str = 1.0, initial_q: float = 0.0,
           start_mouth_q: float = 0.0, aim: str = "field", gap_action: bool = False,
-          max_kicks: int = 10, batch_size: int = 16, seed: int = 1, jobs: int = 0,
+          phi: float = 10.0, max_kicks: int = 10, batch_size: int = 16, seed: int = 1, jobs: int = 0,
           cached_wind_up: bool = True,
           eval_kicks: int = 20, out: Optional[str | os.PathLike[str]] = None) -> TrainResult:
     """Phase 2 as ``kicklab phase2``: Q-learning from the start ``blocks`` (table3, half, all or
     "X,Y;X,Y") against ``goalie``, from the stand of a phase-1 table (``stand``) or the given
     skill, radius and offset. ``alpha="visits"`` is the running mean 1/n(s,a). ``aim="goal"``
     measures the kick angles from the ball's bearing to the goal centre (``--aim goal``);
-    ``gap_action=True`` adds the hand-coded gap kick as action ``NUM_ACTIONS`` (``--gap-action``).
+    ``gap_action=True`` adds the hand-coded gap kick as action ``NUM_ACTIONS`` (``--gap-action``);
+    ``phi`` is Eq. 4's reward per metre of ``|ballY|`` (``--phi``; 0: every goal earns 100).
     ``out``: also write the policy table (with its Q-table sidecar), which ``evaluate`` reads."""
     if stand is not None:
         t = read_table(stand, "phase1")
@@ -327,7 +328,7 @@ def train(stand: Optional[str | os.PathLike[str]] = None, skill: str = "ut",
                      _integer("episodes", episodes, 1, 2**40), _number("epsilon", epsilon),
                      _number("gamma", gamma), a, by_visits, _number("initial_q", initial_q),
                      _number("start_mouth_q", start_mouth_q), _choice("aim", aim, AIMS),
-                     _flag("gap_action", gap_action),
+                     _flag("gap_action", gap_action), _number("phi", phi),
                      _integer("max_kicks", max_kicks, 1, 100),
                      _integer("batch_size", batch_size, 1, 4096),
                      _integer("seed", seed, 0, _SEED_MAX), _integer("jobs", jobs, 0, 1024),

@@ -28,7 +28,7 @@ def phase1(skill: str, iterations: int, kicks: int, final_kicks: int, seed: int,
            out: str) -> dict[str, Any]: ...
 def phase2(skill: str, radius: float, offset: float, goalie: str, blocks: str, episodes: int,
            epsilon: float, gamma: float, alpha: float, alpha_by_visits: bool, initial_q: float,
-           start_mouth_q: float, aim: str, gap_action: bool, max_kicks: int, batch_size: int,
+           start_mouth_q: float, aim: str, gap_action: bool, phi: float, max_kicks: int, batch_size: int,
            seed: int, jobs: int, cached_wind_up: bool, eval_kicks: int,
            out: str) -> dict[str, Any]: ...
 def evaluate(policy: str, goalie: str, points: str, set_kicks: int, test_kicks: int,

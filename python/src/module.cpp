@@ -394,7 +394,7 @@ py::dict Phase1(const std::string& skill, int iterations, int kicks, int final_k
 py::dict Phase2(const std::string& skill, double radius, double offset, const std::string& goalie,
                 const std::string& blocks, std::int64_t episodes, double epsilon, double gamma,
                 double alpha, bool alpha_by_visits, double initial_q, double start_mouth_q,
-                const std::string& aim, bool gap_action, int max_kicks, int batch_size,
+                const std::string& aim, bool gap_action, double phi, int max_kicks, int batch_size,
                 std::uint64_t seed, int jobs, bool cached_wind_up, int eval_kicks,
                 const std::string& out) {
   CheckJobs(jobs);
@@ -410,6 +410,7 @@ py::dict Phase2(const std::string& skill, double radius, double offset, const st
   o.learner.start_mouth_q = start_mouth_q;
   o.learner.aim = learning::ParseAimFrame("aim", aim);
   o.learner.gap_action = gap_action;
+  o.learner.reward.phi = phi;
   o.learner.max_kicks_per_episode = max_kicks;
   o.learner.batch_size = batch_size;
   o.seed = seed;
@@ -636,7 +637,7 @@ PYBIND11_MODULE(_core, m) {
   m.def("phase2", &Phase2, py::arg("skill"), py::arg("radius"), py::arg("offset"),
         py::arg("goalie"), py::arg("blocks"), py::arg("episodes"), py::arg("epsilon"),
         py::arg("gamma"), py::arg("alpha"), py::arg("alpha_by_visits"), py::arg("initial_q"),
-        py::arg("start_mouth_q"), py::arg("aim"), py::arg("gap_action"), py::arg("max_kicks"),
+        py::arg("start_mouth_q"), py::arg("aim"), py::arg("gap_action"), py::arg("phi"), py::arg("max_kicks"),
         py::arg("batch_size"),
         py::arg("seed"), py::arg("jobs"), py::arg("cached_wind_up"), py::arg("eval_kicks"),
         py::arg("out"));

@@ -56,6 +56,34 @@ TEST(FieldEvalTest, RatesCompareKicksOnlyWhereBothChainsScored) {
   EXPECT_TRUE(std::isnan(RatesOf({FieldBlockResult{}}).learned_mean_kicks_both_scored));
 }
 
+// a table that plays the gap kick everywhere is the hand-coded chain whose shot range covers the
+// field: the same kicks from the same starts and seeds, so the same goals and kicks in every block
+TEST(FieldEvalTest, AGapKickTableEverywhereIsTheHandCodedChain) {
+  sim::KickContext& ctx = testing::CachedContext();
+  KickMdp mdp(ctx, Stand{}, learning::FieldGrid(15, 10));
+  learning::QTable table(mdp.Grid().NumStates(), learning::kNumActions + 1, 0.0);
+  for (int b = 0; b < mdp.Grid().NumBlocks(); ++b) {
+    table.SetValue(b, learning::kGapAction, 1.0);
+    table.AddVisit(b, learning::kGapAction);
+  }
+  FieldEvalOptions o;
+  o.region = {11, 13, -1, 1};
+  o.starts_per_block = 3;
+  o.max_kicks = 2;
+  o.shot_range_m = 30;  // from anywhere in the region
+  o.seed = 5;
+  o.jobs = 2;
+  const FieldReport r = RunFieldEval(mdp, table, ActionsFor(learning::AimFrame::kGoal, true, ctx), o);
+  ASSERT_EQ(r.blocks.size(), 2u);
+  for (const FieldBlockResult& b : r.blocks) {
+    EXPECT_TRUE(b.gap_kick);
+    EXPECT_EQ(b.learned_goals, b.handcoded_goals);
+    EXPECT_EQ(b.learned_kicks_scored, b.handcoded_kicks_scored);
+    EXPECT_EQ(b.angle_rad, GapKickAim(ctx)(b.x, b.y));
+  }
+  EXPECT_EQ(FieldEvalPayload(r).at("blocks")[0].at("learned_gap_kick"), true);
+}
+
 TEST(FieldEvalTest, SmallRunIsConsistentDeterministicAndReadsBack) {
   sim::KickContext& ctx = testing::CachedContext();
   KickMdp mdp(ctx, Stand{}, learning::FieldGrid(15, 10));

@@ -121,11 +121,13 @@ TEST(Phase2Test, TheGoalFrameIsRecordedReadBackAndPartOfTheRun) {
   }
 }
 
+// the gap kick and Eq. 4's phi (both beyond the paper's defaults)
 TEST(Phase2Test, TheGapActionIsRecordedReadBackAndPartOfTheRun) {
   KickMdp mdp(testing::CachedContext(), Stand{});
   Phase2Options o = SmallRun("12,2");
   o.learner.aim = learning::AimFrame::kGoal;
   o.learner.gap_action = true;
+  o.learner.reward.phi = 0.0;  // every goal earns lambda
   const std::string dir = testing::TempDir("phase2_gap");
   o.checkpoint = dir + "/p.json.checkpoint.json";
   o.checkpoint_every = 2;
@@ -133,6 +135,9 @@ TEST(Phase2Test, TheGapActionIsRecordedReadBackAndPartOfTheRun) {
   EXPECT_EQ(r.config.at("gap_action"), true);
   EXPECT_EQ(r.config.at("actions"), learning::kNumActions + 1);
   EXPECT_EQ(r.learner.Table().NumActions(), learning::kNumActions + 1);
+  EXPECT_EQ(r.config.at("reward_phi"), 0.0);
+  EXPECT_EQ(ReadLearnerCheckpoint(o.checkpoint, r.config, o.seed, StrikersGoalieY(mdp.Context()))
+                .Config().reward.phi, 0.0);
   WritePhase2Policy(dir + "/p.json", r, mdp, o.seed, "test");
   const Policy back = ReadPolicy(dir + "/p.json");
   EXPECT_TRUE(back.gap_action);
@@ -152,6 +157,7 @@ TEST(Phase2Test, TheGapActionIsRecordedReadBackAndPartOfTheRun) {
         << e.what();
   }
   EXPECT_FALSE(Phase2Config(Phase2Options{}, mdp).contains("gap_action"));
+  EXPECT_FALSE(Phase2Config(Phase2Options{}, mdp).contains("reward_phi"));
   EXPECT_EQ(Phase2Config(Phase2Options{}, mdp).at("actions"), learning::kNumActions);
   nlohmann::json config = r.config;
   config["gap_action"] = "yes";
