@@ -8,9 +8,13 @@
 # KICKLAB (the binary, default build/tools/kicklab), ANGLE_BOUND (K > 0: evaluate also reports the
 # best single fixed angle's one-kick rate over K kicks per candidate angle, `evaluate --angle-bound`;
 # default 0, off: K = 40 adds about 3 minutes per goalie), AIM (field | goal: phase2 --aim, default
-# field, the paper's).
+# field, the paper's), GAP (1: phase2 --gap-action, the hand-coded gap kick as one more action;
+# default 0, the paper's actions), PHI (phase2 --phi, Eq. 4's reward per metre of |ballY|, default
+# 10, the paper's).
 set -euo pipefail
 cd "$(dirname "$0")/.."
+learner=(--phi "${PHI:-10}")
+[ "${GAP:-0}" = 1 ] && learner+=(--gap-action)
 K=${KICKLAB:-build/tools/kicklab}
 [ -x "$K" ] || bash scripts/setup.sh
 OUT=${1:-out/table3}
@@ -22,7 +26,7 @@ for g in ${GOALIES:-diving standing}; do
   t0=$(date +%s)
   # the sample-average rate and optimism over the goal mouth: see README, "The MDP, as built"
   "$K" phase2 --stand "$STAND" --blocks table3 --episodes "$EPISODES" --goalie "$g" \
-    --aim "${AIM:-field}" --alpha visits --start-mouth-q 110.5 --quiet --out "$OUT/policy_$g.json"
+    --aim "${AIM:-field}" "${learner[@]}" --alpha visits --start-mouth-q 110.5 --quiet --out "$OUT/policy_$g.json"
   t1=$(date +%s)
   "$K" evaluate --policy "$OUT/policy_$g.json" --table3 --angle-bound "${ANGLE_BOUND:-0}" --quiet \
     --out "$OUT/report_$g.json" > /dev/null

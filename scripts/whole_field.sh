@@ -5,9 +5,10 @@
 #   bash scripts/whole_field.sh [OUT]        (default out/whole_field)
 # Environment: BLOCKS (half | all, default half), GRID (default 60x30), EPISODES (default 27000),
 # GOALIE (default diving), AIM (field | goal: phase2 --aim, default field), GAMMA (phase2 --gamma,
-# default 0.9, the paper's), STARTS (starts per block in the evaluation, default 4), STAND (a
-# phase-1 table; by default `kicklab phase1` is run into OUT/kick_stand.json), JOBS (default 0: all
-# cores), KICKLAB (the binary, default build/tools/kicklab).
+# default 0.9, the paper's), GAP (1: phase2 --gap-action, default 0), PHI
+# (phase2 --phi, default 10, the paper's), STARTS (starts per block in the evaluation, default 4),
+# STAND (a phase-1 table; by default `kicklab phase1` is run into OUT/kick_stand.json), JOBS
+# (default 0: all cores), KICKLAB (the binary, default build/tools/kicklab).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 K=${KICKLAB:-build/tools/kicklab}
@@ -16,6 +17,8 @@ OUT=${1:-out/whole_field}
 BLOCKS=${BLOCKS:-half}
 STAND=${STAND:-$OUT/kick_stand.json}
 JOBS=${JOBS:-0}
+learner=(--phi "${PHI:-10}")
+[ "${GAP:-0}" = 1 ] && learner+=(--gap-action)
 mkdir -p "$OUT"
 [ -f "$STAND" ] || "$K" phase1 --jobs "$JOBS" --quiet --out "$STAND"
 region=0,15,-10,10
@@ -23,7 +26,7 @@ region=0,15,-10,10
 t0=$(date +%s)
 # optimism over the goal mouth in every start block, the sample-average rate (README, "The MDP, as built")
 "$K" phase2 --stand "$STAND" --blocks "$BLOCKS" --grid "${GRID:-60x30}" --start-order outward \
-  --episodes "${EPISODES:-27000}" --goalie "${GOALIE:-diving}" --aim "${AIM:-field}" \
+  --episodes "${EPISODES:-27000}" --goalie "${GOALIE:-diving}" --aim "${AIM:-field}" "${learner[@]}" \
   --gamma "${GAMMA:-0.9}" --alpha visits --start-mouth-q 110.5 --jobs "$JOBS" --checkpoint-every 3000 \
   --quiet --out "$OUT/policy.json"
 t1=$(date +%s)
@@ -31,4 +34,4 @@ t1=$(date +%s)
   --jobs "$JOBS" --quiet --out "$OUT/report.json" > /dev/null
 t2=$(date +%s)
 "$K" render field --report "$OUT/report.json" --out "$OUT/map.png" > /dev/null
-echo "whole field ($BLOCKS, ${GRID:-60x30}, aim ${AIM:-field}, gamma ${GAMMA:-0.9}): phase2 $((t1 - t0)) s, evaluate $((t2 - t1)) s; $OUT/report.md, $OUT/map.png"
+echo "whole field ($BLOCKS, ${GRID:-60x30}, aim ${AIM:-field}, gap action ${GAP:-0}, phi ${PHI:-10}, gamma ${GAMMA:-0.9}): phase2 $((t1 - t0)) s, evaluate $((t2 - t1)) s; $OUT/report.md, $OUT/map.png"
