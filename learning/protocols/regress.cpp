@@ -70,9 +70,9 @@ void RegressPolicy(const RegressOptions& o, RegressedTable& r) {
   // an empty list would pass having checked nothing
   if (blocks.empty()) p.Fail("evaluated", "expected at least one evaluated block, got none");
   KickMdp mdp(ctx, policy.stand, grid);
-  const std::vector<GreedyCheck> now = CheckGreedy(mdp, policy.table, ActionsFor(policy.aim, policy.gap_action, ctx), blocks,
-                                                   o.kicks > 0 ? o.kicks : kicks, policy.header.seed,
-                                                   o.jobs);
+  const std::vector<GreedyCheck> now =
+      CheckGreedy(mdp, policy.table, ActionsFor(policy.aim, policy.gap_action, ctx), blocks,
+                  o.kicks > 0 ? o.kicks : kicks, policy.header.seed, o.jobs);
   for (std::size_t i = 0; i < blocks.size(); ++i) {
     char name[96];
     std::snprintf(name, sizeof name, "success_rate_pct@(%.2f,%.2f)", now[i].x, now[i].y);
