@@ -46,6 +46,8 @@ double KickAngle(AimFrame frame, int action, double ball_x, double ball_y,
 // aim from the exact position; with this action the hand-coded chain (goal centre, then the gap)
 // lies inside the policy class, in the goal frame.
 inline constexpr int kGapAction = kNumActions;
+// the number of actions of a table with or without the gap kick
+constexpr int NumActions(bool gap_action) { return kNumActions + (gap_action ? 1 : 0); }
 
 // where the striker takes the goalie's y to be for a ball at (x, y); the gap kick aims beside it
 using GoalieYFn = std::function<double(double x, double y)>;
@@ -57,7 +59,7 @@ class KickActions {
       : aim_(aim), goalie_y_(std::move(goalie_y)) {}
   AimFrame Aim() const { return aim_; }
   bool HasGapKick() const { return static_cast<bool>(goalie_y_); }
-  int Count() const { return kNumActions + (HasGapKick() ? 1 : 0); }
+  int Count() const { return NumActions(HasGapKick()); }
   // KickAngle for the angles; the gap kick's direction (a ball on or behind the goal line, only at
   // the field's edge, is kicked straight); std::out_of_range outside [0, Count())
   double Angle(int action, double ball_x, double ball_y) const;

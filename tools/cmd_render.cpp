@@ -121,12 +121,9 @@ void RunPolicy(const PolicyRenderOptions& o) {
   std::string mode = o.goalie.empty() ? "" : sim::GoalieModeName(sim::ParseGoalieMode(o.goalie, "--goalie"));
   const protocols::Policy p = protocols::ReadPolicy(o.in);
   if (mode.empty()) mode = p.goalie;
-  const sim::FieldSpec field;
   // a gap kick aims beside the goalie drawn
-  const learning::KickActions actions(
-      p.aim, p.gap_action ? protocols::StrikersGoalieY(sim::ParseGoalieMode(mode, "--goalie"),
-                                                       sim::GoalieSpec{}, field.HalfLength())
-                          : learning::GoalieYFn{});
+  const learning::KickActions actions =
+      protocols::ActionsFor(p.aim, p.gap_action, sim::ParseGoalieMode(mode, "--goalie"));
   std::vector<render::PolicyBlock> blocks;
   for (int b = 0; b < p.grid.NumBlocks(); ++b) {
     const learning::BlockBounds bb = p.grid.Bounds(b);
@@ -139,6 +136,7 @@ void RunPolicy(const PolicyRenderOptions& o) {
     }
     blocks.push_back(m);
   }
+  const sim::FieldSpec field;
   // the largest reward: a goal at the post, |ballY| = half the goal width
   const double q_max = learning::GoalReward(field.goal_width_m / 2);
   const render::PolicyChart chart =

@@ -6,6 +6,7 @@
 #include "learning/baseline.h"
 #include "learning/kick_actions.h"
 #include "sim/goalie.h"
+#include "sim/specs.h"
 
 namespace protocols {
 
@@ -73,6 +74,12 @@ learning::GoalieYFn StrikersGoalieY(sim::KickContext& ctx) {
 
 learning::KickActions ActionsFor(learning::AimFrame aim, bool gap_action, sim::KickContext& ctx) {
   return learning::KickActions(aim, gap_action ? StrikersGoalieY(ctx) : learning::GoalieYFn{});
+}
+
+learning::KickActions ActionsFor(learning::AimFrame aim, bool gap_action, sim::GoalieMode mode) {
+  return learning::KickActions(
+      aim, gap_action ? StrikersGoalieY(mode, sim::GoalieSpec{}, sim::FieldSpec{}.HalfLength())
+                      : learning::GoalieYFn{});
 }
 
 AimFn GreedyAim(const learning::FieldGrid& grid, const learning::QTable& table,

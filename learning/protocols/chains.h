@@ -53,8 +53,10 @@ void ReplayChain(const Stand& stand, double x, double y, const AimFn& aim, int m
 // ball when it dives (sim::Goalie::PositionFor, goal line at line_x), else the goal centre's 0
 learning::GoalieYFn StrikersGoalieY(sim::GoalieMode mode, const sim::GoalieSpec& spec, double line_x);
 learning::GoalieYFn StrikersGoalieY(sim::KickContext& context);
-// the actions of a table learned in `aim`, with the gap kick beside context's goalie if gap_action
+// the actions of a table learned in `aim`, with the gap kick beside context's goalie if gap_action;
+// without a context, beside a goalie of `mode` at the default spec on sim's field
 learning::KickActions ActionsFor(learning::AimFrame aim, bool gap_action, sim::KickContext& context);
+learning::KickActions ActionsFor(learning::AimFrame aim, bool gap_action, sim::GoalieMode mode);
 
 // the greedy action of `table` in the block of (x, y) on `grid`, its angle per `actions`; off the
 // grid the straight action

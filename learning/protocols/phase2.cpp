@@ -36,7 +36,7 @@ nlohmann::json Phase2Config(const Phase2Options& o, const KickMdp& mdp) {
   config["start_mouth_q"] = cfg.start_mouth_q;
   config["batch_size"] = cfg.batch_size;
   config["max_kicks_per_episode"] = cfg.max_kicks_per_episode;
-  config["actions"] = learning::kNumActions + (cfg.gap_action ? 1 : 0);
+  config["actions"] = learning::NumActions(cfg.gap_action);
   config["grid"] = {mdp.Grid().Columns(), mdp.Grid().Rows()};
   config["eval_kicks"] = o.eval_kicks;
   return config;

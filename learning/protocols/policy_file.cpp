@@ -59,7 +59,7 @@ bool GapActionOfConfig(const std::string& path, const nlohmann::json& config) {
 }
 
 int ActionCountOfConfig(const std::string& path, const nlohmann::json& config) {
-  return learning::kNumActions + (GapActionOfConfig(path, config) ? 1 : 0);
+  return learning::NumActions(GapActionOfConfig(path, config));
 }
 
 learning::FieldGrid GridOfConfig(const std::string& path, const nlohmann::json& config) {

@@ -603,11 +603,8 @@ PYBIND11_MODULE(_core, m) {
   }, py::arg("aim"), py::arg("action"), py::arg("x"), py::arg("y"));
   // the gap kick's direction (action NUM_ACTIONS of a gap table) for a ball at (x, y) against `goalie`
   m.def("gap_kick_angle", [](const std::string& goalie, double x, double y) {
-    const learning::KickActions actions(
-        learning::AimFrame::kField,
-        protocols::StrikersGoalieY(sim::ParseGoalieMode(goalie, "goalie"), sim::GoalieSpec{},
-                                   sim::FieldSpec{}.HalfLength()));
-    return actions.Angle(learning::kGapAction, x, y);
+    const sim::GoalieMode mode = sim::ParseGoalieMode(goalie, "goalie");
+    return protocols::ActionsFor(learning::AimFrame::kField, true, mode).Angle(learning::kGapAction, x, y);
   }, py::arg("goalie"), py::arg("x"), py::arg("y"));
   m.def("kick", &Kick, py::arg("skill"), py::arg("radius"), py::arg("offset"), py::arg("angle"),
         py::arg("ball_x"), py::arg("ball_y"), py::arg("goalie"), py::arg("trials"), py::arg("seed"),
@@ -650,10 +647,10 @@ PYBIND11_MODULE(_core, m) {
   // QTable::GreedyAction over one state's Q values (ties: the action nearest angle 0, then lower),
   // the angles' or the angles' and the gap kick's
   m.def("greedy_action", [](const std::vector<double>& q) {
-    if (q.size() != static_cast<std::size_t>(learning::kNumActions) &&
-        q.size() != static_cast<std::size_t>(learning::kNumActions + 1))
-      throw core::InputError("q_values: expected " + std::to_string(learning::kNumActions) + " or " +
-                             std::to_string(learning::kNumActions + 1) +
+    if (q.size() != static_cast<std::size_t>(learning::NumActions(false)) &&
+        q.size() != static_cast<std::size_t>(learning::NumActions(true)))
+      throw core::InputError("q_values: expected " + std::to_string(learning::NumActions(false)) +
+                             " or " + std::to_string(learning::NumActions(true)) +
                              " values of one state, got " + std::to_string(q.size()));
     return learning::QTable::FromData(1, static_cast<int>(q.size()), q,
                                       std::vector<std::uint32_t>(q.size(), 0))
