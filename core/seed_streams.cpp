@@ -23,6 +23,11 @@ Rng GreedyCheckRng(std::uint64_t seed, std::uint64_t block_index, int kick) {
   return Rng::ForStream(seed ^ kGreedyCheckSalt, block_index * 100000 + kick);
 }
 
+std::uint64_t ConfirmChainSeed(std::uint64_t seed, int block, int action, int chain) {
+  return GridSeed(TrialSeed(seed, kPhase2Confirm), static_cast<std::uint64_t>(block),
+                  static_cast<std::uint64_t>(action), static_cast<std::uint64_t>(chain));
+}
+
 std::uint64_t GridSeed(std::uint64_t seed, std::uint64_t a, std::uint64_t b, std::uint64_t c) {
   return Rng::ForStream(seed, (a << 40) ^ (b << 20) ^ c).NextU64();
 }

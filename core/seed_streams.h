@@ -14,6 +14,8 @@
 // | phase 2, kick k of episode e          | Phase2KickSeed(S, e, k)                            |
 // | Q-learner, episode e's start/explore  | EpisodeRng(S, e)                                   |
 // | greedy check, start block i, kick k   | GreedyCheckRng(S, i, k)                            |
+// | phase 2 --confirm: chain i of action  | ConfirmChainSeed(S, b, a, i): its start; kick k:   |
+// |   a in block b                        |   ChainKickSeed(that, 0, k)                        |
 // | Table III / angle bound (a, b, c)     | GridSeed(S, a, b, c)                               |
 // | evaluate --field, start t of block b  | GridSeed(S + 1, b, t, 1)                           |
 // | kick k of chain i of a chain seed C   | GridSeed(C, i, k, 7) (chains.h ChainKickSeed)      |
@@ -27,6 +29,7 @@ namespace core {
 inline constexpr std::uint64_t kPhase1Search = 0;
 inline constexpr std::uint64_t kPhase1Final = std::uint64_t{1} << 20;
 inline constexpr std::uint64_t kPhase1Anneal = std::uint64_t{1} << 30;
+inline constexpr std::uint64_t kPhase2Confirm = std::uint64_t{1} << 40;
 
 // the first draw of stream `trial`: one kick's simulator seed
 std::uint64_t TrialSeed(std::uint64_t seed, std::uint64_t trial);
@@ -34,6 +37,7 @@ std::uint64_t TrialSeed(std::uint64_t seed, std::uint64_t trial);
 std::uint64_t Phase2KickSeed(std::uint64_t seed, std::int64_t episode, int kick);
 Rng EpisodeRng(std::uint64_t seed, std::int64_t episode);
 Rng GreedyCheckRng(std::uint64_t seed, std::uint64_t block_index, int kick);
+std::uint64_t ConfirmChainSeed(std::uint64_t seed, int block, int action, int chain);
 // three small indices packed as (a << 40) ^ (b << 20) ^ c; the first draw of that stream
 std::uint64_t GridSeed(std::uint64_t seed, std::uint64_t a, std::uint64_t b, std::uint64_t c);
 

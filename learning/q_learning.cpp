@@ -271,6 +271,13 @@ void QLearner::Train(const std::function<KickOutcomeLite(const KickRequest&)>& e
   }
 }
 
+void QLearner::SetEstimate(int state, int action, double value, std::uint32_t samples) {
+  Require(std::isfinite(value), "q-learning: estimate of state " + std::to_string(state) + ", action " +
+                                    std::to_string(action) + ": expected a finite number");
+  q_.SetValue(state, action, value);
+  q_.SetVisits(state, action, q_.Visits(state, action) + samples);
+}
+
 double QLearner::RecentGoalRate() const {
   if (recent_goals_.empty()) return std::numeric_limits<double>::quiet_NaN();
   int n = 0;

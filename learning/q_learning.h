@@ -174,6 +174,9 @@ class QLearner {
   void Train(const std::function<KickOutcomeLite(const KickRequest&)>& env, std::int64_t episodes);
 
   const QTable& Table() const { return q_; }
+  // replaces Q(state, action) by an estimate from `samples` more kicks (phase 2's Monte Carlo
+  // confirmation, protocols/confirm.h), adding them to its visit count; InputError if not finite
+  void SetEstimate(int state, int action, double value, std::uint32_t samples);
   const KickActions& Actions() const { return actions_; }
   const FieldGrid& Grid() const { return grid_; }
   const QLearnerConfig& Config() const { return config_; }

@@ -39,6 +39,10 @@ nlohmann::json Phase2Config(const Phase2Options& o, const KickMdp& mdp) {
   config["actions"] = learning::NumActions(cfg.gap_action);
   config["grid"] = {mdp.Grid().Columns(), mdp.Grid().Rows()};
   config["eval_kicks"] = o.eval_kicks;
+  if (o.confirm_chains > 0) {
+    config["confirm_chains"] = o.confirm_chains;
+    config["confirm_top"] = o.confirm_top;
+  }
   return config;
 }
 
@@ -47,6 +51,8 @@ Phase2Result RunPhase2(KickMdp& mdp, const Phase2Options& options) {
   o.learner.sweep_episodes = o.episodes;  // an outward sweep spans the whole run
   learning::ValidateQLearnerConfig(o.learner);
   const std::vector<int> blocks = ParseBlocks(o.blocks, mdp.Grid(), "blocks");
+  const ConfirmOptions confirm{o.confirm_chains, o.confirm_top, o.seed, o.jobs, o.progress};
+  if (o.confirm_chains != 0) ValidateConfirmOptions(confirm, learning::NumActions(o.learner.gap_action));
   const nlohmann::json config = Phase2Config(o, mdp);
   sim::KickContext& ctx = mdp.Context();
   // the gap kick aims beside the goalie trained against
@@ -79,6 +85,8 @@ Phase2Result RunPhase2(KickMdp& mdp, const Phase2Options& options) {
     progress.Report(line, static_cast<double>(learner.EpisodesCompleted() - at_start),
                     static_cast<double>(o.episodes - at_start));
   }
+  ConfirmSummary confirmed;
+  if (o.confirm_chains != 0) confirmed = ConfirmGreedy(mdp, learner, blocks, confirm);
   // a fixed-seed greedy check per start block, for `kicklab regress`: at most 64, spread evenly
   // over the start blocks (the first 64 of a half or the whole field are one far side line)
   std::vector<int> check_blocks;
@@ -86,7 +94,7 @@ Phase2Result RunPhase2(KickMdp& mdp, const Phase2Options& options) {
   for (std::size_t i = 0; i < checks; ++i) check_blocks.push_back(blocks[i * blocks.size() / checks]);
   std::vector<GreedyCheck> evaluated =
       CheckGreedy(mdp, learner.Table(), learner.Actions(), check_blocks, o.eval_kicks, o.seed, o.jobs);
-  return Phase2Result{std::move(learner), blocks, std::move(evaluated), config};
+  return Phase2Result{std::move(learner), blocks, std::move(evaluated), confirmed, config};
 }
 
 void WritePhase2Policy(const std::string& path, const Phase2Result& r, const KickMdp& mdp,

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "learning/protocols/confirm.h"
 #include "learning/protocols/greedy_check.h"
 #include "learning/protocols/kick_mdp.h"
 #include "learning/q_learning.h"
@@ -23,6 +24,10 @@ struct Phase2Options {
   std::string checkpoint;
   std::int64_t checkpoint_every = 0;
   bool resume = false;
+  // > 0: after training, confirm each start block's greedy choice with this many fresh chains per
+  // candidate, the first confirm_top in greedy order (confirm.h; beyond the paper)
+  int confirm_chains = 0;
+  int confirm_top = 8;
   int eval_kicks = 20;     // greedy check kicks per start block (at most 64, spread evenly)
   bool progress = false;   // a progress line per round on stderr
   std::string command_line;  // recorded in the checkpoint's header
@@ -35,6 +40,7 @@ struct Phase2Result {
   learning::QLearner learner;
   std::vector<int> start_blocks;
   std::vector<GreedyCheck> evaluated;
+  ConfirmSummary confirmed;  // zeros without confirm_chains
   nlohmann::json config;  // Phase2Config
 };
 

@@ -172,6 +172,34 @@ TEST(Phase2Test, TheGapActionIsRecordedReadBackAndPartOfTheRun) {
   }
 }
 
+// the Monte Carlo confirmation (beyond the paper): after training, recorded, only in start blocks
+TEST(Phase2Test, TheConfirmationRunsAfterTrainingAndIsRecorded) {
+  KickMdp mdp(testing::CachedContext(), Stand{});
+  Phase2Options o = SmallRun("13,0");
+  const Phase2Result plain = RunPhase2(mdp, o);
+  o.confirm_chains = 2;
+  o.confirm_top = 1;
+  const Phase2Result r = RunPhase2(mdp, o);
+  EXPECT_EQ(r.config.at("confirm_chains"), 2);
+  EXPECT_EQ(r.config.at("confirm_top"), 1);
+  EXPECT_FALSE(plain.config.contains("confirm_chains"));
+  EXPECT_GE(r.confirmed.chains, 2);
+  // the same episodes; the table differs only in the start block's row
+  EXPECT_EQ(r.learner.Kicks(), plain.learner.Kicks());
+  const int start = r.start_blocks.at(0);
+  const learning::QTable &a = r.learner.Table(), &b = plain.learner.Table();
+  int changed_rows = 0;
+  for (int s = 0; s < a.NumStates(); ++s) {
+    bool same = true;
+    for (int act = 0; act < a.NumActions(); ++act) same = same && a.Value(s, act) == b.Value(s, act);
+    if (!same) changed_rows += s == start ? 1 : 100;
+  }
+  EXPECT_EQ(changed_rows, 1);
+  EXPECT_GE(a.Visits(start, a.GreedyAction(start)), 2u);
+  o.confirm_chains = -1;
+  EXPECT_THROW(RunPhase2(mdp, o), core::InputError);
+}
+
 TEST(Phase2Test, BadSettingsFailBeforeAnyKick) {
   KickMdp mdp(testing::CachedContext(), Stand{});
   Phase2Options o;
