@@ -10,10 +10,11 @@
 # default 0, off: K = 40 adds about 3 minutes per goalie), AIM (field | goal: phase2 --aim, default
 # field, the paper's), GAP (1: phase2 --gap-action, the hand-coded gap kick as one more action;
 # default 0, the paper's actions), PHI (phase2 --phi, Eq. 4's reward per metre of |ballY|, default
-# 10, the paper's).
+# 10, the paper's), CONFIRM (N > 0: phase2 --confirm N, a Monte Carlo check of each block's greedy
+# choice after training; default 0, off).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-learner=(--phi "${PHI:-10}")
+learner=(--phi "${PHI:-10}" --confirm "${CONFIRM:-0}")
 [ "${GAP:-0}" = 1 ] && learner+=(--gap-action)
 K=${KICKLAB:-build/tools/kicklab}
 [ -x "$K" ] || bash scripts/setup.sh

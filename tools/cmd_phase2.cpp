@@ -56,6 +56,10 @@ void Run(const Phase2Flags& f) {
               static_cast<long long>(l.EpisodesCompleted()), static_cast<long long>(l.Kicks()),
               static_cast<long long>(l.Goals()),
               100.0 * l.Goals() / std::max<std::int64_t>(1, l.EpisodesCompleted()), f.out.c_str());
+  if (o.confirm_chains > 0)
+    std::printf("phase2: confirmed %zu start blocks with %lld chains, %lld kicks; greedy changed in %d, "
+                "unconfirmed in %d\n", r.start_blocks.size(), static_cast<long long>(r.confirmed.chains),
+                static_cast<long long>(r.confirmed.kicks), r.confirmed.changed, r.confirmed.unsettled);
 }
 
 }  // namespace
@@ -86,6 +90,8 @@ void AddPhase2Command(CLI::App& app) {
   cmd->add_option("--out", f->out, "policy table (default policy.json; Q-table sidecar beside it)");
   cmd->add_option("--checkpoint-every", o.checkpoint_every, "write OUT.checkpoint.json every N episodes")->check(CLI::Range(std::int64_t{0}, std::int64_t{1} << 40));
   cmd->add_flag("--resume", o.resume, "continue from OUT.checkpoint.json");
+  cmd->add_option("--confirm", o.confirm_chains, "after training, confirm each start block's greedy choice: N fresh chains for each of its first --confirm-top actions in greedy order (and the gap kick), Q set to their mean discounted return, repeated while an unconfirmed action reads as high (default 0: off, the paper's; beyond the paper)")->check(CLI::Range(0, 100000));
+  cmd->add_option("--confirm-top", o.confirm_top, "candidates per block for --confirm (default 8)")->check(CLI::Range(1, learning::NumActions(true)));
   cmd->add_option("--eval-kicks", o.eval_kicks, "greedy check kicks per start block, stored for regress (default 20)")->check(CLI::Range(1, 100000));
   cmd->add_flag("--exact-wind-up", f->exact, "simulate every kick's wind-up instead of replaying the cached one");
   cmd->add_flag("--quiet", f->quiet, "no progress lines");
