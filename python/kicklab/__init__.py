@@ -284,6 +284,9 @@ class TrainResult:
     capped: int
     greedy_checks: list[dict[str, Any]]
     config: dict[str, Any]
+    # with ``confirm``: chains and kicks of the confirmation, start blocks whose greedy action it
+    # changed and those it left unconfirmed; zeros without
+    confirmed: dict[str, int]
 
     def greedy_angle(self, x: float, y: float) -> float:
         """The learned greedy kick angle (rad, from +x) for a ball at (x, y), ties broken as the
@@ -305,14 +308,16 @@ def train(stand: Optional[str | os.PathLike[str]] = None, skill: str = "ut",
           gamma: float = 0.9, alpha: float | str = 1.0, initial_q: float = 0.0,
           start_mouth_q: float = 0.0, aim: str = "field", gap_action: bool = False,
           phi: float = 10.0, max_kicks: int = 10, batch_size: int = 16, seed: int = 1, jobs: int = 0,
-          cached_wind_up: bool = True,
-          eval_kicks: int = 20, out: Optional[str | os.PathLike[str]] = None) -> TrainResult:
+          cached_wind_up: bool = True, eval_kicks: int = 20, confirm: int = 0,
+          confirm_top: int = 8, out: Optional[str | os.PathLike[str]] = None) -> TrainResult:
     """Phase 2 as ``kicklab phase2``: Q-learning from the start ``blocks`` (table3, half, all or
     "X,Y;X,Y") against ``goalie``, from the stand of a phase-1 table (``stand``) or the given
     skill, radius and offset. ``alpha="visits"`` is the running mean 1/n(s,a). ``aim="goal"``
     measures the kick angles from the ball's bearing to the goal centre (``--aim goal``);
     ``gap_action=True`` adds the hand-coded gap kick as action ``NUM_ACTIONS`` (``--gap-action``);
     ``phi`` is Eq. 4's reward per metre of ``|ballY|`` (``--phi``; 0: every goal earns 100).
+    ``confirm=N`` checks each start block's greedy choice after training with N fresh chains per
+    candidate, the first ``confirm_top`` in greedy order (``--confirm``, ``--confirm-top``).
     ``out``: also write the policy table (with its Q-table sidecar), which ``evaluate`` reads."""
     if stand is not None:
         t = read_table(stand, "phase1")
@@ -333,6 +338,8 @@ def train(stand: Optional[str | os.PathLike[str]] = None, skill: str = "ut",
                      _integer("batch_size", batch_size, 1, 4096),
                      _integer("seed", seed, 0, _SEED_MAX), _integer("jobs", jobs, 0, 1024),
                      bool(cached_wind_up), _integer("eval_kicks", eval_kicks, 0, 100_000),
+                     _integer("confirm", confirm, 0, 100_000),
+                     _integer("confirm_top", confirm_top, 1, NUM_ACTIONS + 1),
                      "" if out is None else os.fspath(out))
     d["greedy_checks"] = json.loads(d["greedy_checks"])
     d["config"] = json.loads(d["config"])
