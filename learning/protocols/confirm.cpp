@@ -82,6 +82,9 @@ void ValidateConfirmOptions(const ConfirmOptions& o, int num_actions) {
   if (o.top < 1 || o.top > num_actions)
     throw core::InputError("confirm: candidates per block: expected an integer in [1, " +
                            std::to_string(num_actions) + "], got " + std::to_string(o.top));
+  if (!(o.within_m >= 0 && o.within_m <= 100))
+    throw core::InputError("confirm: distance from the goal centre: expected metres in [0, 100] (0: every "
+                           "start block), got " + std::to_string(o.within_m));
 }
 
 ConfirmSummary ConfirmGreedy(KickMdp& mdp, learning::QLearner& learner, const std::vector<int>& blocks,
@@ -90,12 +93,15 @@ ConfirmSummary ConfirmGreedy(KickMdp& mdp, learning::QLearner& learner, const st
   ValidateConfirmOptions(o, table.NumActions());
   const learning::FieldGrid& grid = learner.Grid();
   // from the goal outward (equal distances by block index)
-  std::vector<int> order = blocks;
   const learning::BaselineConfig goal;
   const auto distance = [&](int b) { return (grid.Centre(b) - Eigen::Vector2d(goal.goal_x, 0.0)).norm(); };
+  std::vector<int> order;
+  for (int b : blocks)
+    if (o.within_m == 0 || distance(b) <= o.within_m) order.push_back(b);
   std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return distance(a) < distance(b); });
   const core::Progress progress(o.progress);
   ConfirmSummary summary;
+  summary.blocks = static_cast<int>(order.size());
   for (std::size_t bi = 0; bi < order.size(); ++bi) {
     const int b = order[bi];
     const int before = table.GreedyAction(b);

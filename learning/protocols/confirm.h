@@ -19,12 +19,16 @@ namespace protocols {
 struct ConfirmOptions {
   int chains = 0;      // fresh chains per candidate, >= 1
   int top = 8;         // candidates per block: the greedy order's first `top` (plus the gap kick)
+  // > 0: only the blocks whose centre lies within this distance (m) of the goal centre, where one
+  // shot decides and the choice is closest; 0: every block given
+  double within_m = 0;
   std::uint64_t seed = 1;  // the run's seed (its own streams, core/seed_streams.h)
   int jobs = 0;
   bool progress = false;
 };
 
 struct ConfirmSummary {
+  int blocks = 0;           // start blocks confirmed
   std::int64_t chains = 0;  // chains kicked
   std::int64_t kicks = 0;
   int changed = 0;          // start blocks whose greedy action changed
@@ -34,7 +38,7 @@ struct ConfirmSummary {
 // ConfirmOptions' ranges; InputError naming the option (`what` prefixes it)
 void ValidateConfirmOptions(const ConfirmOptions& options, int num_actions);
 
-// confirms the greedy choice of each of `blocks` in the learner's table (its gamma, reward and
+// confirms the greedy choice of each of `blocks` (within within_m) in the learner's table (its gamma, reward and
 // chain limit); throws InputError for bad options
 ConfirmSummary ConfirmGreedy(KickMdp& mdp, learning::QLearner& learner, const std::vector<int>& blocks,
                              const ConfirmOptions& options);

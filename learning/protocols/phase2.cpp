@@ -42,7 +42,13 @@ nlohmann::json Phase2Config(const Phase2Options& o, const KickMdp& mdp) {
   if (o.confirm_chains > 0) {
     config["confirm_chains"] = o.confirm_chains;
     config["confirm_top"] = o.confirm_top;
+    if (o.confirm_within_m > 0) config["confirm_within_m"] = o.confirm_within_m;
   }
+  return config;
+}
+
+nlohmann::json TrainingConfig(nlohmann::json config) {
+  for (const char* key : {"confirm_chains", "confirm_top", "confirm_within_m"}) config.erase(key);
   return config;
 }
 
@@ -51,14 +57,15 @@ Phase2Result RunPhase2(KickMdp& mdp, const Phase2Options& options) {
   o.learner.sweep_episodes = o.episodes;  // an outward sweep spans the whole run
   learning::ValidateQLearnerConfig(o.learner);
   const std::vector<int> blocks = ParseBlocks(o.blocks, mdp.Grid(), "blocks");
-  const ConfirmOptions confirm{o.confirm_chains, o.confirm_top, o.seed, o.jobs, o.progress};
+  const ConfirmOptions confirm{o.confirm_chains, o.confirm_top, o.confirm_within_m, o.seed, o.jobs,
+                               o.progress};
   if (o.confirm_chains != 0) ValidateConfirmOptions(confirm, learning::NumActions(o.learner.gap_action));
-  const nlohmann::json config = Phase2Config(o, mdp);
+  const nlohmann::json config = Phase2Config(o, mdp), training = TrainingConfig(config);
   sim::KickContext& ctx = mdp.Context();
   // the gap kick aims beside the goalie trained against
   learning::GoalieYFn goalie_y = StrikersGoalieY(ctx);
   learning::QLearner learner =
-      o.resume ? ReadLearnerCheckpoint(o.checkpoint, config, o.seed, std::move(goalie_y))
+      o.resume ? ReadLearnerCheckpoint(o.checkpoint, training, o.seed, std::move(goalie_y))
                : learning::QLearner(o.learner, mdp.Grid(), blocks, o.seed, std::move(goalie_y));
   const core::Progress progress(o.progress);
   const std::int64_t at_start = learner.EpisodesCompleted();
@@ -73,7 +80,7 @@ Phase2Result RunPhase2(KickMdp& mdp, const Phase2Options& options) {
     learner.ApplyOutcomes(mdp.Transitions(kicks, o.jobs));
     if (next_checkpoint > 0 && learner.EpisodesCompleted() >= next_checkpoint) {
       WriteLearnerCheckpoint(o.checkpoint, learner, MakeHeader(learning::TableKind::kCheckpoint,
-                                                               o.seed, config, ctx, o.command_line));
+                                                               o.seed, training, ctx, o.command_line));
       next_checkpoint += o.checkpoint_every;
     }
     char line[200];

@@ -28,13 +28,17 @@ struct Phase2Options {
   // candidate, the first confirm_top in greedy order (confirm.h; beyond the paper)
   int confirm_chains = 0;
   int confirm_top = 8;
+  double confirm_within_m = 0;  // > 0: only the start blocks this close to the goal centre
   int eval_kicks = 20;     // greedy check kicks per start block (at most 64, spread evenly)
   bool progress = false;   // a progress line per round on stderr
   std::string command_line;  // recorded in the checkpoint's header
 };
 
-// what the policy and checkpoint headers record (a resumed run must match it exactly)
+// what the policy header records; the checkpoint's is the same without the confirm_* fields (the
+// training's settings, which a resumed run must match exactly: a finished run can be confirmed
+// later by resuming it with --confirm)
 nlohmann::json Phase2Config(const Phase2Options& options, const KickMdp& mdp);
+nlohmann::json TrainingConfig(nlohmann::json phase2_config);
 
 struct Phase2Result {
   learning::QLearner learner;

@@ -284,8 +284,8 @@ class TrainResult:
     capped: int
     greedy_checks: list[dict[str, Any]]
     config: dict[str, Any]
-    # with ``confirm``: chains and kicks of the confirmation, start blocks whose greedy action it
-    # changed and those it left unconfirmed; zeros without
+    # with ``confirm``: the start blocks confirmed, the chains and kicks, the blocks whose greedy
+    # action it changed and those it left unconfirmed; zeros without
     confirmed: dict[str, int]
 
     def greedy_angle(self, x: float, y: float) -> float:
@@ -309,7 +309,8 @@ def train(stand: Optional[str | os.PathLike[str]] = None, skill: str = "ut",
           start_mouth_q: float = 0.0, aim: str = "field", gap_action: bool = False,
           phi: float = 10.0, max_kicks: int = 10, batch_size: int = 16, seed: int = 1, jobs: int = 0,
           cached_wind_up: bool = True, eval_kicks: int = 20, confirm: int = 0,
-          confirm_top: int = 8, out: Optional[str | os.PathLike[str]] = None) -> TrainResult:
+          confirm_top: int = 8, confirm_within: float = 0.0,
+          out: Optional[str | os.PathLike[str]] = None) -> TrainResult:
     """Phase 2 as ``kicklab phase2``: Q-learning from the start ``blocks`` (table3, half, all or
     "X,Y;X,Y") against ``goalie``, from the stand of a phase-1 table (``stand``) or the given
     skill, radius and offset. ``alpha="visits"`` is the running mean 1/n(s,a). ``aim="goal"``
@@ -317,7 +318,9 @@ def train(stand: Optional[str | os.PathLike[str]] = None, skill: str = "ut",
     ``gap_action=True`` adds the hand-coded gap kick as action ``NUM_ACTIONS`` (``--gap-action``);
     ``phi`` is Eq. 4's reward per metre of ``|ballY|`` (``--phi``; 0: every goal earns 100).
     ``confirm=N`` checks each start block's greedy choice after training with N fresh chains per
-    candidate, the first ``confirm_top`` in greedy order (``--confirm``, ``--confirm-top``).
+    candidate, the first ``confirm_top`` in greedy order, in the start blocks within
+    ``confirm_within`` m of the goal centre (0: all) (``--confirm``, ``--confirm-top``,
+    ``--confirm-within``).
     ``out``: also write the policy table (with its Q-table sidecar), which ``evaluate`` reads."""
     if stand is not None:
         t = read_table(stand, "phase1")
@@ -340,6 +343,7 @@ def train(stand: Optional[str | os.PathLike[str]] = None, skill: str = "ut",
                      bool(cached_wind_up), _integer("eval_kicks", eval_kicks, 0, 100_000),
                      _integer("confirm", confirm, 0, 100_000),
                      _integer("confirm_top", confirm_top, 1, NUM_ACTIONS + 1),
+                     _number("confirm_within", confirm_within),
                      "" if out is None else os.fspath(out))
     d["greedy_checks"] = json.loads(d["greedy_checks"])
     d["config"] = json.loads(d["config"])

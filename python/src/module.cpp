@@ -396,7 +396,7 @@ py::dict Phase2(const std::string& skill, double radius, double offset, const st
                 double alpha, bool alpha_by_visits, double initial_q, double start_mouth_q,
                 const std::string& aim, bool gap_action, double phi, int max_kicks, int batch_size,
                 std::uint64_t seed, int jobs, bool cached_wind_up, int eval_kicks, int confirm,
-                int confirm_top, const std::string& out) {
+                int confirm_top, double confirm_within, const std::string& out) {
   CheckJobs(jobs);
   if (episodes < 1) throw core::InputError("episodes: expected >= 1, got " + std::to_string(episodes));
   protocols::Phase2Options o;
@@ -418,6 +418,7 @@ py::dict Phase2(const std::string& skill, double radius, double offset, const st
   o.eval_kicks = eval_kicks;
   o.confirm_chains = confirm;
   o.confirm_top = confirm_top;
+  o.confirm_within_m = confirm_within;
   o.command_line = kPythonCommand;
   py::gil_scoped_release release;
   sim::KickContext ctx(ContextOptions(skill, goalie, cached_wind_up));
@@ -439,6 +440,7 @@ py::dict Phase2(const std::string& skill, double radius, double offset, const st
   d["capped"] = l.Capped();
   d["greedy_checks"] = protocols::GreedyChecksJson(r.evaluated).dump();
   py::dict confirmed;
+  confirmed["blocks"] = r.confirmed.blocks;
   confirmed["chains"] = r.confirmed.chains;
   confirmed["kicks"] = r.confirmed.kicks;
   confirmed["changed"] = r.confirmed.changed;
@@ -645,7 +647,7 @@ PYBIND11_MODULE(_core, m) {
         py::arg("start_mouth_q"), py::arg("aim"), py::arg("gap_action"), py::arg("phi"), py::arg("max_kicks"),
         py::arg("batch_size"),
         py::arg("seed"), py::arg("jobs"), py::arg("cached_wind_up"), py::arg("eval_kicks"),
-        py::arg("confirm"), py::arg("confirm_top"), py::arg("out"));
+        py::arg("confirm"), py::arg("confirm_top"), py::arg("confirm_within"), py::arg("out"));
   m.def("evaluate", &Evaluate, py::arg("policy"), py::arg("goalie"), py::arg("points"),
         py::arg("set_kicks"), py::arg("test_kicks"), py::arg("max_kicks"),
         py::arg("angle_bound_kicks"), py::arg("seed"), py::arg("jobs"), py::arg("cached_wind_up"),

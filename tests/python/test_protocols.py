@@ -90,12 +90,13 @@ def test_train_with_the_confirmation_as_the_cli(tmp_path, cli, golden):
     r = kicklab.train(stand=stand, blocks="12,2", episodes=4, seed=3, jobs=2, confirm=2,
                       confirm_top=1)
     assert r.config["confirm_chains"] == 2 and r.config["confirm_top"] == 1
-    assert r.confirmed["chains"] >= 2 and r.confirmed["unsettled"] == 0
+    assert r.confirmed["blocks"] == 1 and r.confirmed["chains"] >= 2
+    assert r.confirmed["unsettled"] == 0
     run(cli, "phase2", "--stand", stand, "--blocks", "12,2", "--episodes", 4, "--seed", 3,
         "--confirm", 2, "--confirm-top", 1, "--jobs", 1, "--quiet", "--out", tmp_path / "cli.json")
     np.testing.assert_array_equal(r.q_values, kicklab.read_table(tmp_path / "cli.json").q_values)
     plain = kicklab.train(stand=stand, blocks="12,2", episodes=4, seed=3, jobs=2)
-    assert plain.confirmed == {"chains": 0, "kicks": 0, "changed": 0, "unsettled": 0}
+    assert plain.confirmed == {"blocks": 0, "chains": 0, "kicks": 0, "changed": 0, "unsettled": 0}
     # the same episodes; each confirmation chain is one more visit of its start block's action
     assert r.kicks == plain.kicks
     assert (r.q_visits - plain.q_visits).sum() == r.confirmed["chains"]

@@ -171,9 +171,9 @@ TEST_F(HostileCli, ResumeRefusesAnotherRunAndReadsTheCheckpointStrictly) {
   Refused(base + " --episodes 4 --seed 5 --resume", {checkpoint, "episodes: checkpoint 2, this run 4"});
   Refused(base + " --episodes 2 --seed 6 --resume",
           {checkpoint, "field created_by.seed: the checkpoint was made with seed 5, this run has --seed 6"});
-  Refused(base + " --episodes 2 --seed 5 --resume --confirm 2", {checkpoint, "confirm_chains: checkpoint (none), this run 2"});
   Refused(base + " --episodes 2 --seed 5 --confirm -1", {"--confirm: Value -1 not in range 0 to 100000"});
   Refused(base + " --episodes 2 --seed 5 --confirm 1 --confirm-top 0", {"--confirm-top: Value 0 not in range 1 to 362"});
+  Refused(base + " --episodes 2 --seed 5 --confirm 1 --confirm-within nan", {"--confirm-within: expected metres in [0, 100], got nan"});
   EXPECT_EQ(Slurp(P("p.json")), policy_before);
 
   const json good = json::parse(Slurp(checkpoint));

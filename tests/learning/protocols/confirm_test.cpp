@@ -88,6 +88,25 @@ TEST(ConfirmTest, BadOptionsAreRefusedNamingThem) {
   o.top = learning::kNumActions + 1;  // no gap kick: 361 actions
   EXPECT_THROW(ConfirmGreedy(mdp, u.learner, {u.block}, o), core::InputError);
   EXPECT_THROW(u.learner.SetEstimate(u.block, 0, NAN, 1), core::InputError);
+  o.top = 1;
+  o.within_m = NAN;
+  EXPECT_THROW(ConfirmGreedy(mdp, u.learner, {u.block}, o), core::InputError);
+}
+
+TEST(ConfirmTest, OnlyTheBlocksWithinTheDistanceAreConfirmed) {
+  KickMdp mdp(testing::CachedContext(), Stand{});
+  const learning::FieldGrid grid;
+  const int near = grid.BlockOf(13.0, 0.0), far = grid.BlockOf(10.0, 0.0);
+  learning::QLearner l(learning::QLearnerConfig{}, grid, {near, far}, 7);
+  ConfirmOptions o;
+  o.chains = 1;
+  o.top = 1;
+  o.jobs = 1;
+  o.within_m = 3.0;  // (13.25, 0.33) is 1.8 m from the goal centre, (10.25, 0.33) 4.8 m
+  const ConfirmSummary s = ConfirmGreedy(mdp, l, {far, near}, o);
+  EXPECT_EQ(s.blocks, 1);
+  EXPECT_EQ(l.Table().StateVisits(far), 0u);
+  EXPECT_GE(l.Table().StateVisits(near), 1u);
 }
 
 }  // namespace

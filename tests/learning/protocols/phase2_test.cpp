@@ -176,10 +176,16 @@ TEST(Phase2Test, TheGapActionIsRecordedReadBackAndPartOfTheRun) {
 TEST(Phase2Test, TheConfirmationRunsAfterTrainingAndIsRecorded) {
   KickMdp mdp(testing::CachedContext(), Stand{});
   Phase2Options o = SmallRun("13,0");
+  o.checkpoint = testing::TempDir("phase2_confirm") + "/p.json.checkpoint.json";
+  o.checkpoint_every = 4;
   const Phase2Result plain = RunPhase2(mdp, o);
   o.confirm_chains = 2;
   o.confirm_top = 1;
   const Phase2Result r = RunPhase2(mdp, o);
+  // the checkpoint holds the training only: the finished run, resumed with --confirm, is confirmed
+  o.resume = true;
+  EXPECT_EQ(RunPhase2(mdp, o).learner.Table().Values(), r.learner.Table().Values());
+  o.resume = false;
   EXPECT_EQ(r.config.at("confirm_chains"), 2);
   EXPECT_EQ(r.config.at("confirm_top"), 1);
   EXPECT_FALSE(plain.config.contains("confirm_chains"));
