@@ -6,7 +6,9 @@
 # Environment: BLOCKS (half | all, default half), GRID (default 60x30), EPISODES (default 27000),
 # GOALIE (default diving), AIM (field | goal: phase2 --aim, default field), GAMMA (phase2 --gamma,
 # default 0.9, the paper's), GAP (1: phase2 --gap-action, default 0), PHI
-# (phase2 --phi, default 10, the paper's), STARTS (starts per block in the evaluation, default 4),
+# (phase2 --phi, default 10, the paper's), CONFIRM and CONFIRM_WITHIN (phase2 --confirm N
+# --confirm-within M: after training, a Monte Carlo check of the greedy choice in the start blocks
+# within M m of the goal centre; default 0, off, and 0, every start block), STARTS (starts per block in the evaluation, default 4),
 # STAND (a phase-1 table; by default `kicklab phase1` is run into OUT/kick_stand.json), JOBS
 # (default 0: all cores), KICKLAB (the binary, default build/tools/kicklab).
 set -euo pipefail
@@ -17,7 +19,7 @@ OUT=${1:-out/whole_field}
 BLOCKS=${BLOCKS:-half}
 STAND=${STAND:-$OUT/kick_stand.json}
 JOBS=${JOBS:-0}
-learner=(--phi "${PHI:-10}")
+learner=(--phi "${PHI:-10}" --confirm "${CONFIRM:-0}" --confirm-within "${CONFIRM_WITHIN:-0}")
 [ "${GAP:-0}" = 1 ] && learner+=(--gap-action)
 mkdir -p "$OUT"
 [ -f "$STAND" ] || "$K" phase1 --jobs "$JOBS" --quiet --out "$STAND"
