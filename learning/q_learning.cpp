@@ -272,6 +272,10 @@ void QLearner::Train(const std::function<KickOutcomeLite(const KickRequest&)>& e
 }
 
 void QLearner::SetEstimate(int state, int action, double value, std::uint32_t samples) {
+  Require(state >= 0 && state < q_.NumStates() && action >= 0 && action < q_.NumActions(),
+          "q-learning: estimate of state " + std::to_string(state) + ", action " + std::to_string(action) +
+              ": expected a state in [0, " + std::to_string(q_.NumStates()) + ") and an action in [0, " +
+              std::to_string(q_.NumActions()) + ")");
   Require(std::isfinite(value), "q-learning: estimate of state " + std::to_string(state) + ", action " +
                                     std::to_string(action) + ": expected a finite number");
   q_.SetValue(state, action, value);

@@ -175,7 +175,8 @@ class QLearner {
 
   const QTable& Table() const { return q_; }
   // replaces Q(state, action) by an estimate from `samples` more kicks (phase 2's Monte Carlo
-  // confirmation, protocols/confirm.h), adding them to its visit count; InputError if not finite
+  // confirmation, protocols/confirm.h), adding them to its visit count; InputError for a state or action out of range or a
+  // value that is not finite
   void SetEstimate(int state, int action, double value, std::uint32_t samples);
   const KickActions& Actions() const { return actions_; }
   const FieldGrid& Grid() const { return grid_; }

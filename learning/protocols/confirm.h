@@ -35,11 +35,11 @@ struct ConfirmSummary {
   int unsettled = 0;        // blocks left with a greedy action not confirmed (confirm.cpp's round cap)
 };
 
-// ConfirmOptions' ranges; InputError naming the option (`what` prefixes it)
+// ConfirmOptions' ranges; InputError naming the option
 void ValidateConfirmOptions(const ConfirmOptions& options, int num_actions);
 
-// confirms the greedy choice of each of `blocks` (within within_m) in the learner's table (its gamma, reward and
-// chain limit); throws InputError for bad options
+// confirms the greedy choice of each of `blocks` (those within within_m) in the learner's table, with
+// its gamma, reward and chain limit; throws InputError for bad options
 ConfirmSummary ConfirmGreedy(KickMdp& mdp, learning::QLearner& learner, const std::vector<int>& blocks,
                              const ConfirmOptions& options);
 

@@ -88,6 +88,7 @@ TEST(ConfirmTest, BadOptionsAreRefusedNamingThem) {
   o.top = learning::kNumActions + 1;  // no gap kick: 361 actions
   EXPECT_THROW(ConfirmGreedy(mdp, u.learner, {u.block}, o), core::InputError);
   EXPECT_THROW(u.learner.SetEstimate(u.block, 0, NAN, 1), core::InputError);
+  EXPECT_THROW(u.learner.SetEstimate(u.block, learning::kNumActions, 1.0, 1), core::InputError);
   o.top = 1;
   o.within_m = NAN;
   EXPECT_THROW(ConfirmGreedy(mdp, u.learner, {u.block}, o), core::InputError);
