@@ -60,11 +60,17 @@ Phase2Options SmallRun(const std::string& blocks) {
   return o;
 }
 
+// SmallRun with a checkpoint every `every` episodes in a fresh folder
+Phase2Options CheckpointedRun(const std::string& blocks, const std::string& folder, int every) {
+  Phase2Options o = SmallRun(blocks);
+  o.checkpoint = testing::TempDir(folder) + "/p.json.checkpoint.json";
+  o.checkpoint_every = every;
+  return o;
+}
+
 TEST(Phase2Test, ResumesOnlyTheRunThatWroteTheCheckpoint) {
   KickMdp mdp(testing::CachedContext(), Stand{});
-  Phase2Options o = SmallRun("12,0");
-  o.checkpoint = testing::TempDir("phase2_resume") + "/p.json.checkpoint.json";
-  o.checkpoint_every = 2;
+  Phase2Options o = CheckpointedRun("12,0", "phase2_resume", 2);
   const Phase2Result straight = RunPhase2(mdp, o);
   ASSERT_TRUE(std::filesystem::exists(o.checkpoint));
   o.resume = true;
@@ -175,9 +181,7 @@ TEST(Phase2Test, TheGapActionIsRecordedReadBackAndPartOfTheRun) {
 // the Monte Carlo confirmation (beyond the paper): after training, recorded, only in start blocks
 TEST(Phase2Test, TheConfirmationRunsAfterTrainingAndIsRecorded) {
   KickMdp mdp(testing::CachedContext(), Stand{});
-  Phase2Options o = SmallRun("13,0");
-  o.checkpoint = testing::TempDir("phase2_confirm") + "/p.json.checkpoint.json";
-  o.checkpoint_every = 4;
+  Phase2Options o = CheckpointedRun("13,0", "phase2_confirm", 4);
   const Phase2Result plain = RunPhase2(mdp, o);
   o.confirm_chains = 2;
   o.confirm_top = 1;
