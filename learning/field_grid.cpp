@@ -1,5 +1,7 @@
 #include "learning/field_grid.h"
 
+#include <algorithm>
+
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -116,6 +118,17 @@ Eigen::Vector2d FieldGrid::UniformPointIn(int block, core::Rng& rng) const {
     if (p[i] < b.lower[i]) p[i] = b.lower[i];
   }
   return p;
+}
+
+double DistanceFromGoal(const FieldGrid& grid, int block, double goal_x) {
+  return (grid.Centre(block) - Eigen::Vector2d(goal_x, 0.0)).norm();
+}
+
+std::vector<int> FromTheGoalOutward(const FieldGrid& grid, std::vector<int> blocks, double goal_x) {
+  std::stable_sort(blocks.begin(), blocks.end(), [&](int a, int b) {
+    return DistanceFromGoal(grid, a, goal_x) < DistanceFromGoal(grid, b, goal_x);
+  });
+  return blocks;
 }
 
 }  // namespace learning

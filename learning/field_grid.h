@@ -10,6 +10,7 @@
 // States: blocks 0..NumBlocks()-1, then GoalState() = NumBlocks(), FailState() = NumBlocks() + 1.
 #include <Eigen/Core>
 #include <string>
+#include <vector>
 
 #include "core/rng.h"
 
@@ -77,5 +78,10 @@ class FieldGrid {
 FieldGrid ParseGrid(const std::string& what, const std::string& spec);
 // "COLSxROWS" of a grid
 std::string GridName(const FieldGrid& grid);
+
+// the distance (m) of a block's centre from the goal centre (goal_x, 0)
+double DistanceFromGoal(const FieldGrid& grid, int block, double goal_x);
+// `blocks` sorted from the goal outward by DistanceFromGoal; equal distances keep their order
+std::vector<int> FromTheGoalOutward(const FieldGrid& grid, std::vector<int> blocks, double goal_x);
 
 }  // namespace learning

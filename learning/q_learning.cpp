@@ -85,12 +85,8 @@ QLearner::QLearner(const QLearnerConfig& config, const FieldGrid& grid,
                                   ": expected a block index in [0, " +
                                   std::to_string(grid_.NumBlocks()) + ")");
   }
-  // from the goal outward; equal distances by block index
   const BaselineConfig goal;  // goal line and posts
-  const auto distance = [&](int b) { return (grid_.Centre(b) - Eigen::Vector2d(goal.goal_x, 0.0)).norm(); };
-  outward_blocks_ = start_blocks_;
-  std::stable_sort(outward_blocks_.begin(), outward_blocks_.end(),
-                   [&](int a, int b) { return distance(a) < distance(b); });
+  outward_blocks_ = FromTheGoalOutward(grid_, start_blocks_, goal.goal_x);
   const int num_actions = actions_.Count();
   q_ = QTable(grid_.NumStates(), num_actions, config_.initial_q);
   if (config_.start_mouth_q > 0.0) {

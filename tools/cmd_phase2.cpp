@@ -47,8 +47,8 @@ void Run(const Phase2Flags& f) {
       throw core::InputError("--alpha: expected a number in (0, 1] or 'visits', got '" + f.alpha + "'");
   }
   // CLI::Range lets a NaN through
-  if (!std::isfinite(o.confirm_within_m))
-    throw core::InputError("--confirm-within: expected metres in [0, 100], got " + std::to_string(o.confirm_within_m));
+  if (!std::isfinite(o.confirm.within_m))
+    throw core::InputError("--confirm-within: expected metres in [0, 100], got " + std::to_string(o.confirm.within_m));
   o.checkpoint = f.out + ".checkpoint.json";
   o.progress = !f.quiet;
   o.command_line = CommandLine();
@@ -60,7 +60,7 @@ void Run(const Phase2Flags& f) {
               static_cast<long long>(l.EpisodesCompleted()), static_cast<long long>(l.Kicks()),
               static_cast<long long>(l.Goals()),
               100.0 * l.Goals() / std::max<std::int64_t>(1, l.EpisodesCompleted()), f.out.c_str());
-  if (o.confirm_chains > 0)
+  if (o.confirm.chains > 0)
     std::printf("phase2: confirmed %d start blocks with %lld chains, %lld kicks; greedy changed in %d, "
                 "unconfirmed in %d\n", r.confirmed.blocks, static_cast<long long>(r.confirmed.chains),
                 static_cast<long long>(r.confirmed.kicks), r.confirmed.changed, r.confirmed.unsettled);
@@ -94,9 +94,9 @@ void AddPhase2Command(CLI::App& app) {
   cmd->add_option("--out", f->out, "policy table (default policy.json; Q-table sidecar beside it)");
   cmd->add_option("--checkpoint-every", o.checkpoint_every, "write OUT.checkpoint.json every N episodes")->check(CLI::Range(std::int64_t{0}, std::int64_t{1} << 40));
   cmd->add_flag("--resume", o.resume, "continue from OUT.checkpoint.json");
-  cmd->add_option("--confirm", o.confirm_chains, "after training, confirm each start block's greedy choice: N fresh chains for each of its first --confirm-top actions in greedy order (and the gap kick), Q set to their mean discounted return, repeated while an unconfirmed action reads as high; a finished run is confirmed by resuming it with --confirm (default 0: off, the paper's; beyond the paper)")->check(CLI::Range(0, 100000));
-  cmd->add_option("--confirm-top", o.confirm_top, "candidates per block for --confirm (default 8)")->check(CLI::Range(1, learning::NumActions(true)));
-  cmd->add_option("--confirm-within", o.confirm_within_m, "confirm only the start blocks whose centre is within M metres of the goal centre (default 0: every start block)")->check(CLI::Range(0.0, 100.0));
+  cmd->add_option("--confirm", o.confirm.chains, "after training, confirm each start block's greedy choice: N fresh chains for each of its first --confirm-top actions in greedy order (and the gap kick), Q set to their mean discounted return, repeated while an unconfirmed action reads as high; a finished run is confirmed by resuming it with --confirm (default 0: off, the paper's; beyond the paper)")->check(CLI::Range(0, 100000));
+  cmd->add_option("--confirm-top", o.confirm.top, "candidates per block for --confirm (default 8)")->check(CLI::Range(1, learning::NumActions(true)));
+  cmd->add_option("--confirm-within", o.confirm.within_m, "confirm only the start blocks whose centre is within M metres of the goal centre (default 0: every start block)")->check(CLI::Range(0.0, 100.0));
   cmd->add_option("--eval-kicks", o.eval_kicks, "greedy check kicks per start block, stored for regress (default 20)")->check(CLI::Range(1, 100000));
   cmd->add_flag("--exact-wind-up", f->exact, "simulate every kick's wind-up instead of replaying the cached one");
   cmd->add_flag("--quiet", f->quiet, "no progress lines");

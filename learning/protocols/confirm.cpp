@@ -88,18 +88,16 @@ void ValidateConfirmOptions(const ConfirmOptions& o, int num_actions) {
 }
 
 ConfirmSummary ConfirmGreedy(KickMdp& mdp, learning::QLearner& learner, const std::vector<int>& blocks,
-                             const ConfirmOptions& o) {
+                             const ConfirmOptions& o, std::uint64_t seed, int jobs, bool progress_lines) {
   const learning::QTable& table = learner.Table();
   ValidateConfirmOptions(o, table.NumActions());
   const learning::FieldGrid& grid = learner.Grid();
-  // from the goal outward (equal distances by block index)
-  const learning::BaselineConfig goal;
-  const auto distance = [&](int b) { return (grid.Centre(b) - Eigen::Vector2d(goal.goal_x, 0.0)).norm(); };
-  std::vector<int> order;
+  const double goal_x = learning::BaselineConfig{}.goal_x;
+  std::vector<int> near;
   for (int b : blocks)
-    if (o.within_m == 0 || distance(b) <= o.within_m) order.push_back(b);
-  std::stable_sort(order.begin(), order.end(), [&](int a, int b) { return distance(a) < distance(b); });
-  const core::Progress progress(o.progress);
+    if (o.within_m == 0 || learning::DistanceFromGoal(grid, b, goal_x) <= o.within_m) near.push_back(b);
+  const std::vector<int> order = learning::FromTheGoalOutward(grid, near, goal_x);
+  const core::Progress progress(progress_lines);
   ConfirmSummary summary;
   summary.blocks = static_cast<int>(order.size());
   for (std::size_t bi = 0; bi < order.size(); ++bi) {
@@ -116,14 +114,14 @@ ConfirmSummary ConfirmGreedy(KickMdp& mdp, learning::QLearner& learner, const st
         for (int i = 0; i < o.chains; ++i) {
           ConfirmChain c;
           c.action = a;
-          c.seed = core::ConfirmChainSeed(o.seed, b, a, i);
+          c.seed = core::ConfirmChainSeed(seed, b, a, i);
           core::Rng rng(c.seed);
           const Eigen::Vector2d start = mdp.StartIn(b, rng);
           c.x = start.x(), c.y = start.y();
           chains.push_back(c);
         }
       }
-      RunConfirmChains(mdp, learner, chains, o.jobs, summary);
+      RunConfirmChains(mdp, learner, chains, jobs, summary);
       summary.chains += static_cast<std::int64_t>(chains.size());
       for (std::size_t ci = 0; ci < candidates.size(); ++ci) {
         double sum = 0;  // in chain order: the same sum for any job count

@@ -22,9 +22,6 @@ struct ConfirmOptions {
   // > 0: only the blocks whose centre lies within this distance (m) of the goal centre, where one
   // shot decides and the choice is closest; 0: every block given
   double within_m = 0;
-  std::uint64_t seed = 1;  // the run's seed (its own streams, core/seed_streams.h)
-  int jobs = 0;
-  bool progress = false;
 };
 
 struct ConfirmSummary {
@@ -39,8 +36,10 @@ struct ConfirmSummary {
 void ValidateConfirmOptions(const ConfirmOptions& options, int num_actions);
 
 // confirms the greedy choice of each of `blocks` (those within within_m) in the learner's table, with
-// its gamma, reward and chain limit; throws InputError for bad options
+// its gamma, reward and chain limit; `seed`: the run's (its own streams, core/seed_streams.h);
+// `jobs` as for KickMdp::Step; throws InputError for bad options
 ConfirmSummary ConfirmGreedy(KickMdp& mdp, learning::QLearner& learner, const std::vector<int>& blocks,
-                             const ConfirmOptions& options);
+                             const ConfirmOptions& options, std::uint64_t seed, int jobs,
+                             bool progress = false);
 
 }  // namespace protocols

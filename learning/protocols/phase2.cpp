@@ -39,10 +39,10 @@ nlohmann::json Phase2Config(const Phase2Options& o, const KickMdp& mdp) {
   config["actions"] = learning::NumActions(cfg.gap_action);
   config["grid"] = {mdp.Grid().Columns(), mdp.Grid().Rows()};
   config["eval_kicks"] = o.eval_kicks;
-  if (o.confirm_chains > 0) {
-    config["confirm_chains"] = o.confirm_chains;
-    config["confirm_top"] = o.confirm_top;
-    if (o.confirm_within_m > 0) config["confirm_within_m"] = o.confirm_within_m;
+  if (o.confirm.chains > 0) {
+    config["confirm_chains"] = o.confirm.chains;
+    config["confirm_top"] = o.confirm.top;
+    if (o.confirm.within_m > 0) config["confirm_within_m"] = o.confirm.within_m;
   }
   return config;
 }
@@ -57,9 +57,7 @@ Phase2Result RunPhase2(KickMdp& mdp, const Phase2Options& options) {
   o.learner.sweep_episodes = o.episodes;  // an outward sweep spans the whole run
   learning::ValidateQLearnerConfig(o.learner);
   const std::vector<int> blocks = ParseBlocks(o.blocks, mdp.Grid(), "blocks");
-  const ConfirmOptions confirm{o.confirm_chains, o.confirm_top, o.confirm_within_m, o.seed, o.jobs,
-                               o.progress};
-  if (o.confirm_chains != 0) ValidateConfirmOptions(confirm, learning::NumActions(o.learner.gap_action));
+  if (o.confirm.chains != 0) ValidateConfirmOptions(o.confirm, learning::NumActions(o.learner.gap_action));
   const nlohmann::json config = Phase2Config(o, mdp), training = TrainingConfig(config);
   sim::KickContext& ctx = mdp.Context();
   // the gap kick aims beside the goalie trained against
@@ -93,7 +91,8 @@ Phase2Result RunPhase2(KickMdp& mdp, const Phase2Options& options) {
                     static_cast<double>(o.episodes - at_start));
   }
   ConfirmSummary confirmed;
-  if (o.confirm_chains != 0) confirmed = ConfirmGreedy(mdp, learner, blocks, confirm);
+  if (o.confirm.chains != 0)
+    confirmed = ConfirmGreedy(mdp, learner, blocks, o.confirm, o.seed, o.jobs, o.progress);
   // a fixed-seed greedy check per start block, for `kicklab regress`: at most 64, spread evenly
   // over the start blocks (the first 64 of a half or the whole field are one far side line)
   std::vector<int> check_blocks;

@@ -24,11 +24,8 @@ struct Phase2Options {
   std::string checkpoint;
   std::int64_t checkpoint_every = 0;
   bool resume = false;
-  // > 0: after training, confirm each start block's greedy choice with this many fresh chains per
-  // candidate, the first confirm_top in greedy order (confirm.h; beyond the paper)
-  int confirm_chains = 0;
-  int confirm_top = 8;
-  double confirm_within_m = 0;  // > 0: only the start blocks this close to the goal centre
+  // chains > 0: after training, confirm the start blocks' greedy choices (confirm.h; beyond the paper)
+  ConfirmOptions confirm;
   int eval_kicks = 20;     // greedy check kicks per start block (at most 64, spread evenly)
   bool progress = false;   // a progress line per round on stderr
   std::string command_line;  // recorded in the checkpoint's header
@@ -44,7 +41,7 @@ struct Phase2Result {
   learning::QLearner learner;
   std::vector<int> start_blocks;
   std::vector<GreedyCheck> evaluated;
-  ConfirmSummary confirmed;  // zeros without confirm_chains
+  ConfirmSummary confirmed;  // zeros without confirm.chains
   nlohmann::json config;  // Phase2Config
 };
 

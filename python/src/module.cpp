@@ -416,9 +416,7 @@ py::dict Phase2(const std::string& skill, double radius, double offset, const st
   o.seed = seed;
   o.jobs = jobs;
   o.eval_kicks = eval_kicks;
-  o.confirm_chains = confirm;
-  o.confirm_top = confirm_top;
-  o.confirm_within_m = confirm_within;
+  o.confirm = {confirm, confirm_top, confirm_within};
   o.command_line = kPythonCommand;
   py::gil_scoped_release release;
   sim::KickContext ctx(ContextOptions(skill, goalie, cached_wind_up));

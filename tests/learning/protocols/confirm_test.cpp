@@ -30,8 +30,7 @@ TEST(ConfirmTest, LuckyValuesAreConfirmedAwayUntilTheGreedyActionIsAConfirmedOne
   ConfirmOptions o;
   o.chains = 3;
   o.top = 1;
-  o.jobs = 1;
-  const ConfirmSummary s = ConfirmGreedy(mdp, l, {u.block}, o);
+  const ConfirmSummary s = ConfirmGreedy(mdp, l, {u.block}, o, 1, 1);
   const learning::QTable& t = l.Table();
   // round 1 confirms the first, round 2 the second (it still read above 0), round 3 the straight
   // kick (the first of the untried actions tied at 0 with the confirmed ones), which scores
@@ -64,8 +63,7 @@ TEST(ConfirmTest, TheSameTableForAnyJobCountAndTheGapKickIsACandidate) {
   std::vector<std::vector<double>> tables;
   for (int jobs : {1, 2}) {
     learning::QLearner l(config, grid, {block}, 7, StrikersGoalieY(mdp.Context()));
-    o.jobs = jobs;
-    ConfirmGreedy(mdp, l, {block}, o);
+    ConfirmGreedy(mdp, l, {block}, o, 1, jobs);
     EXPECT_EQ(l.Table().Visits(block, learning::kGapAction), 4u);
     tables.push_back(l.Table().Values());
   }
@@ -78,7 +76,7 @@ TEST(ConfirmTest, BadOptionsAreRefusedNamingThem) {
   ConfirmOptions o;
   o.chains = 0;
   try {
-    ConfirmGreedy(mdp, u.learner, {u.block}, o);
+    ConfirmGreedy(mdp, u.learner, {u.block}, o, 1, 1);
     FAIL();
   } catch (const core::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("confirm: chains per candidate: expected an integer in [1, 100000], got 0"),
@@ -86,12 +84,12 @@ TEST(ConfirmTest, BadOptionsAreRefusedNamingThem) {
   }
   o.chains = 1;
   o.top = learning::kNumActions + 1;  // no gap kick: 361 actions
-  EXPECT_THROW(ConfirmGreedy(mdp, u.learner, {u.block}, o), core::InputError);
+  EXPECT_THROW(ConfirmGreedy(mdp, u.learner, {u.block}, o, 1, 1), core::InputError);
   EXPECT_THROW(u.learner.SetEstimate(u.block, 0, NAN, 1), core::InputError);
   EXPECT_THROW(u.learner.SetEstimate(u.block, learning::kNumActions, 1.0, 1), core::InputError);
   o.top = 1;
   o.within_m = NAN;
-  EXPECT_THROW(ConfirmGreedy(mdp, u.learner, {u.block}, o), core::InputError);
+  EXPECT_THROW(ConfirmGreedy(mdp, u.learner, {u.block}, o, 1, 1), core::InputError);
 }
 
 TEST(ConfirmTest, OnlyTheBlocksWithinTheDistanceAreConfirmed) {
@@ -102,9 +100,8 @@ TEST(ConfirmTest, OnlyTheBlocksWithinTheDistanceAreConfirmed) {
   ConfirmOptions o;
   o.chains = 1;
   o.top = 1;
-  o.jobs = 1;
   o.within_m = 3.0;  // (13.25, 0.33) is 1.8 m from the goal centre, (10.25, 0.33) 4.8 m
-  const ConfirmSummary s = ConfirmGreedy(mdp, l, {far, near}, o);
+  const ConfirmSummary s = ConfirmGreedy(mdp, l, {far, near}, o, 1, 1);
   EXPECT_EQ(s.blocks, 1);
   EXPECT_EQ(l.Table().StateVisits(far), 0u);
   EXPECT_GE(l.Table().StateVisits(near), 1u);

@@ -183,8 +183,8 @@ TEST(Phase2Test, TheConfirmationRunsAfterTrainingAndIsRecorded) {
   KickMdp mdp(testing::CachedContext(), Stand{});
   Phase2Options o = CheckpointedRun("13,0", "phase2_confirm", 4);
   const Phase2Result plain = RunPhase2(mdp, o);
-  o.confirm_chains = 2;
-  o.confirm_top = 1;
+  o.confirm.chains = 2;
+  o.confirm.top = 1;
   const Phase2Result r = RunPhase2(mdp, o);
   // the checkpoint holds the training only: the finished run, resumed with --confirm, is confirmed
   o.resume = true;
@@ -206,7 +206,7 @@ TEST(Phase2Test, TheConfirmationRunsAfterTrainingAndIsRecorded) {
   }
   EXPECT_EQ(changed_rows, 1);
   EXPECT_GE(a.Visits(start, a.GreedyAction(start)), 2u);
-  o.confirm_chains = -1;
+  o.confirm.chains = -1;
   EXPECT_THROW(RunPhase2(mdp, o), core::InputError);
 }
 
