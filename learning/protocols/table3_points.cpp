@@ -50,6 +50,8 @@ std::vector<int> ParseBlocks(const std::string& spec, const learning::FieldGrid&
   std::stringstream ss(spec);
   std::string item;
   while (std::getline(ss, item, ';')) {
+    if (item.find(',') == std::string::npos)  // e.g. a misspelt "half": name the choices
+      throw core::InputError(what + ": '" + spec + "': expected table3, half, all or X,Y[;X,Y...]");
     const auto xy = core::ParseNumberList(what, item, 2);
     const int b = grid.BlockContaining(xy[0], xy[1]);
     if (b < 0)
@@ -57,7 +59,8 @@ std::vector<int> ParseBlocks(const std::string& spec, const learning::FieldGrid&
                              "y in [-10, 10])");
     blocks.push_back(b);
   }
-  if (blocks.empty()) throw core::InputError(what + ": expected table3, half, all or X,Y[;X,Y...]");
+  if (blocks.empty())
+    throw core::InputError(what + ": '" + spec + "': expected table3, half, all or X,Y[;X,Y...]");
   return blocks;
 }
 

@@ -56,7 +56,15 @@ TEST(Table3PointsTest, BadSpecsNameTheFlag) {
   } catch (const core::InputError& e) {
     EXPECT_NE(std::string(e.what()).find("--blocks: point 40,0 is off the field"), std::string::npos);
   }
-  EXPECT_THROW(ParseBlocks("12", grid, "--blocks"), core::InputError);
+  for (const char* word : {"halfx", "12", "12,0;half"}) {
+    try {
+      ParseBlocks(word, grid, "--blocks");
+      FAIL() << word;
+    } catch (const core::InputError& e) {
+      EXPECT_EQ(std::string(e.what()), std::string("--blocks: '") + word +
+                                           "': expected table3, half, all or X,Y[;X,Y...]");
+    }
+  }
   EXPECT_THROW(ParseBlocks("", grid, "--blocks"), core::InputError);
   try {
     ParseBlocks("x", grid, "payload.blocks");
