@@ -29,7 +29,7 @@ from . import _core
 __all__ = [
     "NUM_ACTIONS", "KickResult", "Table", "kick", "render_kick", "read_table", "write_table",
     "angle_of_action", "data_dir", "load_robot", "Robot", "phase1", "Phase1Result", "train", "TrainResult", "evaluate",
-    "Table3Result", "__version__",
+    "Table3Result", "evaluate_field", "FieldResult", "__version__",
 ]
 
 __version__: str = _core.program_version()
@@ -382,3 +382,53 @@ def evaluate(policy: str | os.PathLike[str], goalie: Optional[str] = None, point
     payload = json.loads(d["payload"])
     return Table3Result(goalie=payload["goalie"], points=payload["points"],
                         markdown=d["markdown"], payload=payload)
+
+
+@dataclass(frozen=True)
+class FieldResult:
+    """The whole-field evaluation, as the report table's payload holds it: per block of the region
+    (``blocks``: ``x``, ``y``, ``starts``, ``learned_goal_rate``, ``handcoded_goal_rate`` in
+    percent, ``learned_mean_kicks``, ``handcoded_mean_kicks`` over the chains that scored, None
+    where none did, …), the same over every start (``summary``, with ``blocks_not_worse`` and
+    ``blocks_better``), the drawn learned chains (``chains``) and the Markdown summary."""
+
+    goalie: str
+    blocks: list[dict[str, Any]]
+    summary: dict[str, Any]
+    chains: list[dict[str, Any]]
+    markdown: str
+    payload: dict[str, Any]
+
+
+def evaluate_field(policy: str | os.PathLike[str], goalie: Optional[str] = None,
+                   region: Sequence[float] = (-15.0, 15.0, -10.0, 10.0), starts_per_block: int = 4,
+                   max_kicks: int = 10, shot_range: float = 5.0, chains_to_draw: int = 6,
+                   seed: int = 1, jobs: int = 0, cached_wind_up: bool = True,
+                   out: Optional[str | os.PathLike[str]] = None) -> FieldResult:
+    """The whole field as ``kicklab evaluate --field``: from ``starts_per_block`` random starts in
+    every block of the policy's grid whose centre lies in ``region`` (x0, x1, y0, y1 in m), the
+    learned greedy chain and the hand-coded chain (at the goal centre until within ``shot_range``
+    m of it, then the gap kick beside the goalie), up to ``max_kicks`` kicks, from the same starts
+    with the same kick seeds. ``out``: also write the report table (``render field`` draws it)."""
+    try:
+        if isinstance(region, (str, bytes)):
+            raise TypeError
+        x0, x1, y0, y1 = region
+    except (TypeError, ValueError):
+        raise ValueError(f"region: expected (x0, x1, y0, y1) in m, got {region!r}") from None
+    shot = _number("shot_range", shot_range)
+    if not 0 < shot <= 30:
+        raise ValueError(f"shot_range: expected a distance in (0, 30] m, got {shot}")
+    d = _core.evaluate_field(os.fspath(policy),
+                             "" if goalie is None else _choice("goalie", goalie, GOALIES),
+                             [_number("region", v) for v in (x0, x1, y0, y1)],
+                             _integer("starts_per_block", starts_per_block, 1, 10_000),
+                             _integer("max_kicks", max_kicks, 1, 100),
+                             shot,
+                             _integer("chains_to_draw", chains_to_draw, 0, 100),
+                             _integer("seed", seed, 0, _SEED_MAX), _integer("jobs", jobs, 0, 1024),
+                             bool(cached_wind_up), "" if out is None else os.fspath(out))
+    payload = json.loads(d["payload"])
+    return FieldResult(goalie=payload["goalie"], blocks=payload["blocks"],
+                       summary=payload["summary"], chains=payload["chains"],
+                       markdown=d["markdown"], payload=payload)

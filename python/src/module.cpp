@@ -5,6 +5,7 @@
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
 
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <memory>
@@ -22,6 +23,7 @@
 #include "core/rng.h"
 #include "core/seed_streams.h"
 #include "learning/protocols/chains.h"
+#include "learning/protocols/field_eval.h"
 #include "learning/protocols/greedy_check.h"
 #include "learning/protocols/kick_mdp.h"
 #include "learning/protocols/phase1.h"
@@ -485,6 +487,43 @@ py::dict Evaluate(const std::string& policy_path, const std::string& goalie,
   return d;
 }
 
+// The whole-field evaluation for the policy table at `policy`, as `evaluate --field`
+py::dict EvaluateField(const std::string& policy_path, const std::string& goalie,
+                       const std::array<double, 4>& region, int starts_per_block, int max_kicks,
+                       double shot_range_m, int chains_to_draw, std::uint64_t seed, int jobs,
+                       bool cached_wind_up, const std::string& out) {
+  CheckJobs(jobs);
+  py::gil_scoped_release release;
+  const protocols::Policy policy = protocols::ReadPolicy(policy_path);
+  sim::KickContextOptions co =
+      ContextOptions(policy.stand.skill, goalie.empty() ? policy.goalie : goalie, cached_wind_up);
+  sim::KickContext ctx(co);
+  protocols::KickMdp mdp(ctx, policy.stand, policy.grid);
+  protocols::FieldEvalOptions o;
+  o.region = region;
+  o.starts_per_block = starts_per_block;
+  o.max_kicks = max_kicks;
+  o.shot_range_m = shot_range_m;
+  o.chains_to_draw = chains_to_draw;
+  o.seed = seed;
+  o.jobs = jobs;
+  const protocols::FieldReport report = protocols::RunFieldEval(
+      mdp, policy.table, protocols::ActionsFor(policy.aim, policy.gap_action, ctx), o);
+  const nlohmann::json payload = protocols::FieldEvalPayload(report);
+  const std::string md = protocols::FieldEvalMarkdown(report, kPythonCommand);
+  if (!out.empty()) {
+    const nlohmann::json config = protocols::FieldEvalConfig(
+        protocols::ContextConfig(co), policy_path, policy.header.physics_fingerprint, report);
+    learning::WriteTable(out, protocols::MakeHeader(learning::TableKind::kReport, o.seed, config,
+                                                    ctx, kPythonCommand), payload);
+  }
+  py::gil_scoped_acquire acquire;
+  py::dict d;
+  d["payload"] = payload.dump();
+  d["markdown"] = md;
+  return d;
+}
+
 // The phase-2 MDP (protocols::KickMdp) over its own KickContext: a kick from (ball_x, ball_y) at
 // `angle` → the transition (goal, fail, or on from the next block), the reward (Eq. 4) and the
 // kick's range and offset.
@@ -649,6 +688,10 @@ PYBIND11_MODULE(_core, m) {
   m.def("evaluate", &Evaluate, py::arg("policy"), py::arg("goalie"), py::arg("points"),
         py::arg("set_kicks"), py::arg("test_kicks"), py::arg("max_kicks"),
         py::arg("angle_bound_kicks"), py::arg("seed"), py::arg("jobs"), py::arg("cached_wind_up"),
+        py::arg("out"));
+  m.def("evaluate_field", &EvaluateField, py::arg("policy"), py::arg("goalie"), py::arg("region"),
+        py::arg("starts_per_block"), py::arg("max_kicks"), py::arg("shot_range"),
+        py::arg("chains_to_draw"), py::arg("seed"), py::arg("jobs"), py::arg("cached_wind_up"),
         py::arg("out"));
   m.def("data_path", &core::DataPath, py::arg("relative"));
   m.def("load_robot", &LoadRobot, py::arg("path"));

@@ -116,6 +116,26 @@ def test_evaluate_table3_point(golden, tmp_path):
     assert kicklab.read_table(tmp_path / "report.json", "report").payload == r.payload
 
 
+def test_evaluate_field_as_the_cli(golden, tmp_path, cli):
+    policy = golden / "policy.json"
+    r = kicklab.evaluate_field(policy, region=(12.0, 12.6, -0.4, 0.4), starts_per_block=2,
+                               max_kicks=3, chains_to_draw=1, seed=4, jobs=2,
+                               out=tmp_path / "py.json")
+    # the two blocks whose centre lies in the region: x 12.25, y -1/3 and 1/3
+    assert [(b["x"], round(b["y"], 6)) for b in r.blocks] == [(12.25, -0.333333), (12.25, 0.333333)]
+    assert all(b["starts"] == 2 for b in r.blocks) and r.summary["starts"] == 4
+    assert 0 <= r.summary["learned_goal_rate"] <= 100 and r.summary["blocks"] == 2
+    assert len(r.chains) == 1 and "| 12.25 |" in r.markdown
+    assert kicklab.read_table(tmp_path / "py.json", "report").payload == r.payload
+    run(cli, "evaluate", "--policy", policy, "--field", "--region", "12,12.6,-0.4,0.4",
+        "--starts-per-block", 2, "--max-kicks", 3, "--chains-to-draw", 1, "--seed", 4,
+        "--jobs", 1, "--quiet", "--out", tmp_path / "cli.json")
+    assert kicklab.read_table(tmp_path / "cli.json", "report").payload == r.payload
+    other = kicklab.evaluate_field(policy, region=(12.0, 12.6, -0.4, 0.4), starts_per_block=2,
+                                   max_kicks=3, chains_to_draw=1, seed=5, jobs=2)
+    assert other.chains[0]["path"][0] != r.chains[0]["path"][0]  # the seed draws other starts
+
+
 @pytest.mark.parametrize("call, field", [
     (lambda: kicklab.phase1(iterations=0), "iterations"),
     (lambda: kicklab.phase1(skill=""), "skill"),
@@ -125,6 +145,12 @@ def test_evaluate_table3_point(golden, tmp_path):
     (lambda: kicklab.train(aim="ball"), "aim"),
     (lambda: kicklab.train(epsilon=float("inf")), "epsilon"),
     (lambda: kicklab.evaluate("missing_policy.json"), "missing_policy.json"),
+    (lambda: kicklab.evaluate_field("missing_policy.json"), "missing_policy.json"),
+    (lambda: kicklab.evaluate_field("p.json", region=(0, 1, 2)), "region"),
+    (lambda: kicklab.evaluate_field("p.json", region="0,1,2,3"), "region"),
+    (lambda: kicklab.evaluate_field("p.json", region=(0, float("nan"), 2, 3)), "region"),
+    (lambda: kicklab.evaluate_field("p.json", shot_range=0), "shot_range"),
+    (lambda: kicklab.evaluate_field("p.json", starts_per_block=0), "starts_per_block"),
 ])
 def test_bad_input(call, field):
     with pytest.raises(ValueError, match=field):
