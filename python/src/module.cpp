@@ -450,78 +450,82 @@ py::dict Phase2(const std::string& skill, double radius, double offset, const st
   return d;
 }
 
-// Table III for the policy table at `policy` (its stand, skill and goalie unless goalie is given)
+// A protocol's report and the report table's config additions
+struct ReportParts {
+  nlohmann::json payload;
+  std::string markdown;
+  nlohmann::json config;
+};
+
+// A report on the policy table at `policy_path`, in its stand, skill and goalie (unless goalie is
+// given): protocol(mdp, policy, actions, context config) runs it; the report table is written to
+// `out` when given. Returns {"payload": its JSON text, "markdown"}.
+template <typename Protocol>
+py::dict PolicyReport(const std::string& policy_path, const std::string& goalie,
+                      bool cached_wind_up, int jobs, std::uint64_t seed, const std::string& out,
+                      const Protocol& protocol) {
+  CheckJobs(jobs);
+  py::gil_scoped_release release;
+  const protocols::Policy policy = protocols::ReadPolicy(policy_path);
+  const sim::KickContextOptions co =
+      ContextOptions(policy.stand.skill, goalie.empty() ? policy.goalie : goalie, cached_wind_up);
+  sim::KickContext ctx(co);
+  protocols::KickMdp mdp(ctx, policy.stand, policy.grid);
+  const ReportParts r = protocol(mdp, policy, protocols::ActionsFor(policy.aim, policy.gap_action, ctx),
+                                 protocols::ContextConfig(co));
+  if (!out.empty())
+    learning::WriteTable(out, protocols::MakeHeader(learning::TableKind::kReport, seed, r.config, ctx,
+                                                    kPythonCommand),
+                         r.payload);
+  py::gil_scoped_acquire acquire;
+  py::dict d;
+  d["payload"] = r.payload.dump();
+  d["markdown"] = r.markdown;
+  return d;
+}
+
+// Table III, as `evaluate --table3`
 py::dict Evaluate(const std::string& policy_path, const std::string& goalie,
                   const std::string& points, int set_kicks, int test_kicks, int max_kicks,
                   int angle_bound_kicks, std::uint64_t seed, int jobs, bool cached_wind_up,
                   const std::string& out) {
-  CheckJobs(jobs);
-  py::gil_scoped_release release;
-  const protocols::Policy policy = protocols::ReadPolicy(policy_path);
-  sim::KickContextOptions co =
-      ContextOptions(policy.stand.skill, goalie.empty() ? policy.goalie : goalie, cached_wind_up);
-  sim::KickContext ctx(co);
-  protocols::KickMdp mdp(ctx, policy.stand, policy.grid);
-  protocols::Table3Options o;
-  o.points = protocols::SelectTable3Points(points, mdp.Grid(), "points");
-  o.set_kicks = set_kicks;
-  o.test_kicks = test_kicks;
-  o.max_kicks = max_kicks;
-  o.angle_bound_kicks = angle_bound_kicks;
-  o.seed = seed;
-  o.jobs = jobs;
-  const protocols::Table3Report report = protocols::RunTable3(
-      mdp, policy.table, protocols::ActionsFor(policy.aim, policy.gap_action, ctx), o);
-  const nlohmann::json payload = protocols::Table3Payload(report);
-  const std::string md = protocols::Table3Markdown(report, kPythonCommand);
-  if (!out.empty()) {
-    const nlohmann::json config = protocols::Table3Config(
-        protocols::ContextConfig(co), policy_path, policy.header.physics_fingerprint, o);
-    learning::WriteTable(out, protocols::MakeHeader(learning::TableKind::kReport, o.seed, config,
-                                                    ctx, kPythonCommand), payload);
-  }
-  py::gil_scoped_acquire acquire;
-  py::dict d;
-  d["payload"] = payload.dump();
-  d["markdown"] = md;
-  return d;
+  return PolicyReport(policy_path, goalie, cached_wind_up, jobs, seed, out,
+                      [&](protocols::KickMdp& mdp, const protocols::Policy& policy,
+                          const learning::KickActions& actions, const nlohmann::json& context) {
+    protocols::Table3Options o;
+    o.points = protocols::SelectTable3Points(points, mdp.Grid(), "points");
+    o.set_kicks = set_kicks;
+    o.test_kicks = test_kicks;
+    o.max_kicks = max_kicks;
+    o.angle_bound_kicks = angle_bound_kicks;
+    o.seed = seed;
+    o.jobs = jobs;
+    const protocols::Table3Report report = protocols::RunTable3(mdp, policy.table, actions, o);
+    return ReportParts{protocols::Table3Payload(report), protocols::Table3Markdown(report, kPythonCommand),
+                       protocols::Table3Config(context, policy_path, policy.header.physics_fingerprint, o)};
+  });
 }
 
-// The whole-field evaluation for the policy table at `policy`, as `evaluate --field`
+// The whole field, as `evaluate --field`; region: x0, x1, y0, y1 (m)
 py::dict EvaluateField(const std::string& policy_path, const std::string& goalie,
                        const std::array<double, 4>& region, int starts_per_block, int max_kicks,
                        double shot_range_m, int chains_to_draw, std::uint64_t seed, int jobs,
                        bool cached_wind_up, const std::string& out) {
-  CheckJobs(jobs);
-  py::gil_scoped_release release;
-  const protocols::Policy policy = protocols::ReadPolicy(policy_path);
-  sim::KickContextOptions co =
-      ContextOptions(policy.stand.skill, goalie.empty() ? policy.goalie : goalie, cached_wind_up);
-  sim::KickContext ctx(co);
-  protocols::KickMdp mdp(ctx, policy.stand, policy.grid);
-  protocols::FieldEvalOptions o;
-  o.region = region;
-  o.starts_per_block = starts_per_block;
-  o.max_kicks = max_kicks;
-  o.shot_range_m = shot_range_m;
-  o.chains_to_draw = chains_to_draw;
-  o.seed = seed;
-  o.jobs = jobs;
-  const protocols::FieldReport report = protocols::RunFieldEval(
-      mdp, policy.table, protocols::ActionsFor(policy.aim, policy.gap_action, ctx), o);
-  const nlohmann::json payload = protocols::FieldEvalPayload(report);
-  const std::string md = protocols::FieldEvalMarkdown(report, kPythonCommand);
-  if (!out.empty()) {
-    const nlohmann::json config = protocols::FieldEvalConfig(
-        protocols::ContextConfig(co), policy_path, policy.header.physics_fingerprint, report);
-    learning::WriteTable(out, protocols::MakeHeader(learning::TableKind::kReport, o.seed, config,
-                                                    ctx, kPythonCommand), payload);
-  }
-  py::gil_scoped_acquire acquire;
-  py::dict d;
-  d["payload"] = payload.dump();
-  d["markdown"] = md;
-  return d;
+  return PolicyReport(policy_path, goalie, cached_wind_up, jobs, seed, out,
+                      [&](protocols::KickMdp& mdp, const protocols::Policy& policy,
+                          const learning::KickActions& actions, const nlohmann::json& context) {
+    protocols::FieldEvalOptions o;
+    o.region = region;
+    o.starts_per_block = starts_per_block;
+    o.max_kicks = max_kicks;
+    o.shot_range_m = shot_range_m;
+    o.chains_to_draw = chains_to_draw;
+    o.seed = seed;
+    o.jobs = jobs;
+    const protocols::FieldReport report = protocols::RunFieldEval(mdp, policy.table, actions, o);
+    return ReportParts{protocols::FieldEvalPayload(report), protocols::FieldEvalMarkdown(report, kPythonCommand),
+                       protocols::FieldEvalConfig(context, policy_path, policy.header.physics_fingerprint, report)};
+  });
 }
 
 // The phase-2 MDP (protocols::KickMdp) over its own KickContext: a kick from (ball_x, ball_y) at
