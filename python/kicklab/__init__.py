@@ -37,6 +37,7 @@ NUM_ACTIONS: int = _core.NUM_ACTIONS  # the phase-2 kick angles: -pi/2 + a * pi/
 SKILLS = ("ut", "fast")  # built in; a path to a .skl file also works
 GOALIES = ("none", "standing", "diving")
 AIMS = ("field", "goal")
+START_ORDERS = ("random", "outward")
 
 
 def data_dir() -> Path:
@@ -269,10 +270,11 @@ def phase1(skill: str | os.PathLike[str] = "ut", iterations: int = 40, kicks: in
 
 @dataclass(frozen=True)
 class TrainResult:
-    """Phase 2 (tabular Q-learning of the kick angle): the Q-table over the 60 x 30 grid's blocks
-    plus the goal and fail states, (1802, 361), or (1802, 362) with ``gap_action`` (column 361,
-    ``NUM_ACTIONS``, the gap kick); the run's counts; the greedy checks per start
-    block (what ``kicklab regress`` repeats) and the config the policy file records."""
+    """Phase 2 (tabular Q-learning of the kick angle): the Q-table over the grid's blocks plus
+    the goal and fail states, (1802, 361) on the paper's 60 x 30, or (1802, 362) with
+    ``gap_action`` (column 361, ``NUM_ACTIONS``, the gap kick); the run's counts; the greedy
+    checks per start block (what ``kicklab regress`` repeats) and the config the policy file
+    records (``config["grid"]``: [columns, rows])."""
 
     q_values: np.ndarray
     q_visits: np.ndarray
@@ -293,7 +295,7 @@ class TrainResult:
         C++ learner breaks them (the action nearest angle 0), measured in the run's ``aim``
         frame (``config["aim"]``, absent for the paper's field frame); the gap kick, if that is
         the greedy action, aimed from (x, y) beside the run's goalie."""
-        b = _core.block_of(_number("x", x), _number("y", y))
+        b = _core.block_of(_number("x", x), _number("y", y), *self.config["grid"])
         if b < 0:
             raise ValueError(f"x, y: ({x}, {y}) is off the field")
         action = _core.greedy_action(self.q_values[b])
@@ -309,7 +311,8 @@ def train(stand: Optional[str | os.PathLike[str]] = None, skill: str = "ut",
           start_mouth_q: float = 0.0, aim: str = "field", gap_action: bool = False,
           phi: float = 10.0, max_kicks: int = 10, batch_size: int = 16, seed: int = 1, jobs: int = 0,
           cached_wind_up: bool = True, eval_kicks: int = 20, confirm: int = 0,
-          confirm_top: int = 8, confirm_within: float = 0.0,
+          confirm_top: int = 8, confirm_within: float = 0.0, grid: str = "60x30",
+          start_order: str = "random",
           out: Optional[str | os.PathLike[str]] = None) -> TrainResult:
     """Phase 2 as ``kicklab phase2``: Q-learning from the start ``blocks`` (table3, half, all or
     "X,Y;X,Y") against ``goalie``, from the stand of a phase-1 table (``stand``) or the given
@@ -320,7 +323,9 @@ def train(stand: Optional[str | os.PathLike[str]] = None, skill: str = "ut",
     ``confirm=N`` checks each start block's greedy choice after training with N fresh chains per
     candidate, the first ``confirm_top`` in greedy order, in the start blocks within
     ``confirm_within`` m of the goal centre (0: all) (``--confirm``, ``--confirm-top``,
-    ``--confirm-within``).
+    ``--confirm-within``). ``grid="COLSxROWS"`` sets the uniform grid (``--grid``; default the
+    paper's 60x30); ``start_order="outward"`` starts the episodes in one sweep from the goal
+    outward (``--start-order``; default random, the paper's), as the whole-field runs do.
     ``out``: also write the policy table (with its Q-table sidecar), which ``evaluate`` reads."""
     if stand is not None:
         t = read_table(stand, "phase1")
@@ -331,6 +336,8 @@ def train(stand: Optional[str | os.PathLike[str]] = None, skill: str = "ut",
         raise ValueError(f"alpha: expected a number in (0, 1] or 'visits', got {alpha!r}")
     if not isinstance(blocks, str):
         raise ValueError(f"blocks: expected table3, half, all or 'X,Y[;X,Y...]', got {blocks!r}")
+    if not isinstance(grid, str):
+        raise ValueError(f"grid: expected 'COLSxROWS' (the paper's '60x30'), got {grid!r}")
     d = _core.phase2(_skill(skill), _number("radius", radius), _number("offset", offset),
                      _choice("goalie", goalie, GOALIES), blocks,
                      _integer("episodes", episodes, 1, 2**40), _number("epsilon", epsilon),
@@ -344,6 +351,8 @@ def train(stand: Optional[str | os.PathLike[str]] = None, skill: str = "ut",
                      _integer("confirm", confirm, 0, 100_000),
                      _integer("confirm_top", confirm_top, 1, NUM_ACTIONS + 1),
                      _number("confirm_within", confirm_within),
+                     grid,
+                     _choice("start_order", start_order, START_ORDERS),
                      "" if out is None else os.fspath(out))
     d["greedy_checks"] = json.loads(d["greedy_checks"])
     d["config"] = json.loads(d["config"])

@@ -398,7 +398,8 @@ py::dict Phase2(const std::string& skill, double radius, double offset, const st
                 double alpha, bool alpha_by_visits, double initial_q, double start_mouth_q,
                 const std::string& aim, bool gap_action, double phi, int max_kicks, int batch_size,
                 std::uint64_t seed, int jobs, bool cached_wind_up, int eval_kicks, int confirm,
-                int confirm_top, double confirm_within, const std::string& out) {
+                int confirm_top, double confirm_within, const std::string& grid,
+                const std::string& start_order, const std::string& out) {
   CheckJobs(jobs);
   if (episodes < 1) throw core::InputError("episodes: expected >= 1, got " + std::to_string(episodes));
   protocols::Phase2Options o;
@@ -415,6 +416,9 @@ py::dict Phase2(const std::string& skill, double radius, double offset, const st
   o.learner.reward.phi = phi;
   o.learner.max_kicks_per_episode = max_kicks;
   o.learner.batch_size = batch_size;
+  if (start_order == "outward") o.learner.start_order = learning::QLearnerConfig::StartOrder::kOutward;
+  else if (start_order != "random")
+    throw core::InputError("start_order: expected random or outward, got '" + start_order + "'");
   o.seed = seed;
   o.jobs = jobs;
   o.eval_kicks = eval_kicks;
@@ -422,7 +426,7 @@ py::dict Phase2(const std::string& skill, double radius, double offset, const st
   o.command_line = kPythonCommand;
   py::gil_scoped_release release;
   sim::KickContext ctx(ContextOptions(skill, goalie, cached_wind_up));
-  protocols::KickMdp mdp(ctx, StandOf(skill, radius, offset));
+  protocols::KickMdp mdp(ctx, StandOf(skill, radius, offset), learning::ParseGrid("grid", grid));
   protocols::Phase2Result r = protocols::RunPhase2(mdp, o);
   if (!out.empty()) protocols::WritePhase2Policy(out, r, mdp, seed, kPythonCommand);
   py::gil_scoped_acquire acquire;
@@ -671,7 +675,9 @@ PYBIND11_MODULE(_core, m) {
       .def("step", &KickMdp::Step, py::arg("kicks"), py::arg("jobs"))
       .def("goalie_position", &KickMdp::GoaliePosition, py::arg("x"), py::arg("y"));
   m.attr("NUM_BLOCKS") = learning::FieldGrid().NumBlocks();
-  m.def("block_of", [](double x, double y) { return learning::FieldGrid().BlockOf(x, y); });
+  m.def("block_of", [](double x, double y, int columns, int rows) {
+    return learning::FieldGrid(columns, rows).BlockOf(x, y);
+  }, py::arg("x"), py::arg("y"), py::arg("columns") = 60, py::arg("rows") = 30);
   m.def("block_bounds", [](int block) {
     const learning::FieldGrid grid;
     if (!grid.IsBlock(block))
@@ -688,7 +694,8 @@ PYBIND11_MODULE(_core, m) {
         py::arg("start_mouth_q"), py::arg("aim"), py::arg("gap_action"), py::arg("phi"), py::arg("max_kicks"),
         py::arg("batch_size"),
         py::arg("seed"), py::arg("jobs"), py::arg("cached_wind_up"), py::arg("eval_kicks"),
-        py::arg("confirm"), py::arg("confirm_top"), py::arg("confirm_within"), py::arg("out"));
+        py::arg("confirm"), py::arg("confirm_top"), py::arg("confirm_within"), py::arg("grid"),
+        py::arg("start_order"), py::arg("out"));
   m.def("evaluate", &Evaluate, py::arg("policy"), py::arg("goalie"), py::arg("points"),
         py::arg("set_kicks"), py::arg("test_kicks"), py::arg("max_kicks"),
         py::arg("angle_bound_kicks"), py::arg("seed"), py::arg("jobs"), py::arg("cached_wind_up"),

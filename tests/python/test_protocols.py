@@ -85,6 +85,27 @@ def test_train_with_the_gap_action_as_the_cli(tmp_path, cli, golden):
         kicklab.train(stand=stand, blocks="12,2", episodes=1, gap_action="yes")
 
 
+def test_train_on_another_grid_from_the_goal_outward_as_the_cli(tmp_path, cli, golden):
+    stand = golden / "kick_stand.json"
+    r = kicklab.train(stand=stand, blocks="12,0;12,2", episodes=8, seed=3, jobs=2, grid="20x10",
+                      start_order="outward", out=tmp_path / "py.json")
+    assert r.config["grid"] == [20, 10] and r.config["start_order"] == "outward"
+    assert r.q_values.shape == (20 * 10 + 2, kicklab.NUM_ACTIONS)
+    run(cli, "phase2", "--stand", stand, "--blocks", "12,0;12,2", "--episodes", 8, "--seed", 3,
+        "--grid", "20x10", "--start-order", "outward", "--jobs", 1, "--quiet",
+        "--out", tmp_path / "cli.json")
+    np.testing.assert_array_equal(r.q_values, kicklab.read_table(tmp_path / "cli.json").q_values)
+    # greedy_angle reads the run's grid: (12.1, 0.1) lies in column 18, row 5 of 20 x 10
+    q = r.q_values.copy()
+    q[5 * 20 + 18] = 0.0
+    q[5 * 20 + 18, 100] = 1.0
+    assert dataclasses.replace(r, q_values=q).greedy_angle(12.1, 0.1) == kicklab.angle_of_action(100)
+    with pytest.raises(ValueError, match="grid: '20x'"):
+        kicklab.train(stand=stand, blocks="12,0", episodes=1, grid="20x")
+    with pytest.raises(ValueError, match="start_order: expected one of random, outward"):
+        kicklab.train(stand=stand, blocks="12,0", episodes=1, start_order="inward")
+
+
 def test_train_with_the_confirmation_as_the_cli(tmp_path, cli, golden):
     stand = golden / "kick_stand.json"
     r = kicklab.train(stand=stand, blocks="12,2", episodes=4, seed=3, jobs=2, confirm=2,
