@@ -69,6 +69,12 @@ double LearningRate(const QLearnerConfig& c, const QTable& q, int state, int act
   return 1.0 / (static_cast<double>(q.Visits(state, action)) + 1.0);
 }
 
+QLearnerConfig::StartOrder ParseStartOrder(const std::string& what, const std::string& name) {
+  if (name == "random") return QLearnerConfig::StartOrder::kRandom;
+  if (name == "outward") return QLearnerConfig::StartOrder::kOutward;
+  throw core::InputError(what + ": expected random or outward, got '" + name + "'");
+}
+
 QLearner::QLearner(const QLearnerConfig& config, const FieldGrid& grid,
                    std::vector<int> start_blocks, std::uint64_t seed, GoalieYFn goalie_y)
     : config_(config),

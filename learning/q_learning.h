@@ -9,6 +9,7 @@
 #include <cstdint>
 #include <functional>
 #include <limits>
+#include <string>
 #include <vector>
 
 #include "learning/field_grid.h"
@@ -47,6 +48,9 @@ struct QLearnerConfig {
   int batch_size = 16;             // episodes in flight per round, >= 1 (changes the result)
   RewardSpec reward;               // Eq. 4, lambda = 100, phi = 10
 };
+
+// "random" | "outward" (e.g. the --start-order flag) → the start order; InputError naming `what`
+QLearnerConfig::StartOrder ParseStartOrder(const std::string& what, const std::string& name);
 
 // throws core::InputError naming the field
 void ValidateQLearnerConfig(const QLearnerConfig& config);

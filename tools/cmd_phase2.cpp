@@ -36,9 +36,7 @@ void Run(const Phase2Flags& f) {
   sim::KickContext ctx(ctx_opts);
   protocols::Phase2Options o = f.run;
   o.learner.aim = learning::ParseAimFrame("--aim", f.aim);
-  if (f.start_order == "outward") o.learner.start_order = learning::QLearnerConfig::StartOrder::kOutward;
-  else if (f.start_order != "random")
-    throw core::InputError("--start-order: expected random or outward, got '" + f.start_order + "'");
+  o.learner.start_order = learning::ParseStartOrder("--start-order", f.start_order);
   if (f.alpha == "visits") {
     o.learner.alpha_by_visits = true;
   } else {

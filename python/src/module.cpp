@@ -416,17 +416,16 @@ py::dict Phase2(const std::string& skill, double radius, double offset, const st
   o.learner.reward.phi = phi;
   o.learner.max_kicks_per_episode = max_kicks;
   o.learner.batch_size = batch_size;
-  if (start_order == "outward") o.learner.start_order = learning::QLearnerConfig::StartOrder::kOutward;
-  else if (start_order != "random")
-    throw core::InputError("start_order: expected random or outward, got '" + start_order + "'");
+  o.learner.start_order = learning::ParseStartOrder("start_order", start_order);
   o.seed = seed;
   o.jobs = jobs;
   o.eval_kicks = eval_kicks;
   o.confirm = {confirm, confirm_top, confirm_within};
   o.command_line = kPythonCommand;
+  const learning::FieldGrid field_grid = learning::ParseGrid("grid", grid);
   py::gil_scoped_release release;
   sim::KickContext ctx(ContextOptions(skill, goalie, cached_wind_up));
-  protocols::KickMdp mdp(ctx, StandOf(skill, radius, offset), learning::ParseGrid("grid", grid));
+  protocols::KickMdp mdp(ctx, StandOf(skill, radius, offset), field_grid);
   protocols::Phase2Result r = protocols::RunPhase2(mdp, o);
   if (!out.empty()) protocols::WritePhase2Policy(out, r, mdp, seed, kPythonCommand);
   py::gil_scoped_acquire acquire;
